@@ -5,12 +5,12 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use kandc_compliance::coefficients::{LinearSolver, axle_model, lu_factorise};
+use kandc_compliance::coefficients::{LinearSolver, lu_factorise};
 use kandc_compliance::curves::{LoadKind, LoadMode, range_values, solve_load_case, sweep};
 use kandc_compliance::solver::SolverSettings;
-use kandc_compliance::suspension::from_vehicle::suspension_input;
 use kandc_compliance::suspension::{Joints, Layout, SuspensionModel};
-use kandc_compliance::vehicle::{Axle, ResolvedVehicle, parse_vehicle};
+use kandc_vehicle::suspension::{axle_model, suspension_input};
+use kandc_vehicle::{Axle, ResolvedVehicle, parse_vehicle};
 
 const SEDAN: &str = include_str!("../../fixtures/vehicles/sedan.toml");
 

@@ -13,9 +13,9 @@ use kandc_handling3dof::{StateSpace, frequency_response, objectives};
 fn bench(c: &mut Criterion) {
     let mut p = example_sedan();
     // Realistic K&C so that the yaw-rate peak is interior (the golden-section path runs).
-    p.front.lateral_compliance_steer_rad_per_n = -1.5e-6;
-    p.front.roll_steer = -0.08;
-    p.rear.roll_steer = 0.05;
+    p.front.kc.lateral_compliance_steer_rad_per_n = -1.5e-6;
+    p.front.kc.roll_steer = -0.08;
+    p.rear.kc.roll_steer = 0.05;
     let freqs = linspace(0.01, 3.0, 300);
     c.bench_function("handling/frf/n_freq=300", |b| {
         b.iter(|| frequency_response(black_box(&p), black_box(&freqs)).unwrap());

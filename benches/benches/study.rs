@@ -10,7 +10,7 @@ use kandc_moea::{Control, Problem};
 use kandc_study::optimisation::{OptimisationSettings, optimise};
 use kandc_study::problem::{BushingProblem, DEFAULT_LOWER_BOUND, DEFAULT_UPPER_BOUND};
 use kandc_study::sensitivity::sensitivity;
-use kandc_study::{KcModel, vehicle_chain};
+use kandc_vehicle::{KcModel, vehicle_chain};
 
 const SEDAN: &str = include_str!("../../fixtures/vehicles/sedan.toml");
 

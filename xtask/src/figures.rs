@@ -84,7 +84,7 @@ pub(crate) fn run(root: &Path, mode: Mode) -> anyhow::Result<()> {
 
 /// Every file `figures/` should hold, by name.
 fn expected_files() -> anyhow::Result<BTreeMap<String, String>> {
-    let ctx = FigureContext::reference();
+    let ctx = FigureContext::reference().context("cannot read the reference vehicle")?;
     let figures = all_figures(&ctx).context("cannot build the figures")?;
     let mut files: BTreeMap<String, String> = figure_files(&figures)
         .context("cannot render the figures")?

@@ -1,22 +1,24 @@
 //! The layer rules of the workspace as data, and the check of a list of dependency edges
 //! against them (pure: `tidy` feeds it from `cargo metadata`; the tests feed it by hand).
 //!
-//! Rules (SPEC.md "Crates, in strict layer order", CONVENTIONS.md §3):
+//! Rules (ARCHITECTURE.md, "Codemap" and "Invariants"):
 //! 1. a kandc crate depends only on kandc crates to its left in
-//!    bushing → kinematics → compliance → handling3dof → moea → study → cli
+//!    bushing → kinematics → compliance → handling3dof → vehicle → moea → study → cli
 //!    (normal, build and dev dependencies; a dev-dependency on a test helper crate whose name
 //!    contains `testkit` is allowed anywhere);
-//! 2. `moea` depends on none of the vehicle crates, `handling3dof` on neither `kinematics` nor
-//!    `compliance`, and `bushing` and `kinematics` not on each other;
+//! 2. `moea` depends on none of the vehicle crates, `handling3dof` not on `compliance` (it
+//!    takes plain numbers: from `kinematics` only the one K&C type), and `bushing` and
+//!    `kinematics` not on each other;
 //! 3. only `moea`, `study` and `cli` (and the tools `xtask`, `kandc-benches`) use `rayon`, and
 //!    `moea` uses no linear-algebra library (`nalgebra`, `faer`) in its normal dependencies.
 
 /// The layer order, left to right, by package name.
-pub(crate) const LAYERS: [&str; 7] = [
+pub(crate) const LAYERS: [&str; 8] = [
     "kandc-bushing",
     "kandc-kinematics",
     "kandc-compliance",
     "kandc-handling3dof",
+    "kandc-vehicle",
     "kandc-moea",
     "kandc-study",
     "kandc-cli",
@@ -45,14 +47,14 @@ const FORBIDDEN: [(&str, &str, &str); 7] = [
         "moea knows nothing of vehicles",
     ),
     (
-        "kandc-handling3dof",
-        "kandc-kinematics",
-        "handling3dof takes plain numbers",
+        "kandc-moea",
+        "kandc-vehicle",
+        "moea knows nothing of vehicles",
     ),
     (
         "kandc-handling3dof",
         "kandc-compliance",
-        "handling3dof takes plain numbers",
+        "handling3dof takes plain numbers (kinematics' K&C type, never a solver)",
     ),
     (
         "kandc-kinematics",
@@ -191,7 +193,7 @@ mod tests {
     fn forbidden_left_edges_are_reported() {
         let v = check_edges(&[
             edge("kandc-moea", "kandc-compliance", DepKind::Normal),
-            edge("kandc-handling3dof", "kandc-kinematics", DepKind::Dev),
+            edge("kandc-handling3dof", "kandc-compliance", DepKind::Dev),
             edge("kandc-kinematics", "kandc-bushing", DepKind::Normal),
         ]);
         assert_eq!(v.len(), 3, "{v:?}");

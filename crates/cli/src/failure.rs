@@ -22,6 +22,26 @@ impl Failure {
         Self::Computation(e.into())
     }
 
+    /// A failure of the vehicle chain: a refused vehicle file (or unknown stiffness, wrong
+    /// scale count) is bad input, a computation on a valid file that fails is not.
+    pub(crate) fn vehicle(e: kandc_vehicle::Error) -> Self {
+        if e.is_bad_input() {
+            Self::input(e)
+        } else {
+            Self::compute(e)
+        }
+    }
+
+    /// A failure of the study: bad input as [`kandc_study::StudyError::is_bad_input`] says,
+    /// else a failed computation.
+    pub(crate) fn study(e: kandc_study::StudyError) -> Self {
+        if e.is_bad_input() {
+            Self::input(e)
+        } else {
+            Self::compute(e)
+        }
+    }
+
     /// Bad input: `option`'s `value` is outside what the command accepts (`allowed`).
     pub(crate) fn out_of_range(option: &str, value: f64, allowed: &str) -> Self {
         Self::input(anyhow::anyhow!(

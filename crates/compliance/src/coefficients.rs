@@ -1,7 +1,8 @@
 //! Per-axle K&C coefficients, the wheel-centre compliance matrix, and the derivatives of the
 //! coefficients with respect to every bushing stiffness.
 //!
-//! K&C coefficients are derivatives at the design state (design note kc-coupling.md section 2):
+//! The coefficients are [`kandc_kinematics::AxleKc`], the workspace's one K&C type; its doc
+//! states every coefficient's definition and sign. They are derivatives at the design state:
 //! each is a linear function of the solution of the linearised equilibrium (the KKT system at
 //! the design state, spring and bushing preloads and the supports' multipliers included in its
 //! tangent) for a unit right-hand side: a unit force or moment at the contact patches, or a unit
@@ -15,114 +16,26 @@
 //! generalised coordinate, so `dc/dk_d = -sum over both sides (m_d . z)(m_d . x)`. This is
 //! exact; there is no geometric-stiffness term depending on `k`.
 //!
-//! # Sign conventions (vehicle axes ISO 8855, SPEC.md)
-//! - Road-wheel steer `delta` positive to the left (about +z): `delta = -toe` on the left wheel,
-//!   `+toe` on the right (toe positive toe-in). Inclination to the ground `gamma` positive with
-//!   the wheel top towards +y: `gamma = camber` on the left, `-camber` on the right (camber
-//!   positive top outboard). The axle value is the average of the two wheels under loads in
-//!   phase (both lateral forces towards +y, as in cornering), which by symmetry equals one wheel
-//!   under its own load.
-//! - Roll angle `phi` of the body positive about +x (right side down, as in a left turn). In the
-//!   rig the body is fixed and the wheels move instead: `z_left = -phi t/2`, `z_right = +phi t/2`.
-//!   Steer is unchanged by the body's roll to first order; the inclination to the ground is the
-//!   inclination to the body minus `phi`.
+//! # How the conventions of [`kandc_kinematics::AxleKc`] are met here
+//! Steer is `delta = -toe` on the left wheel and `+toe` on the right; the inclination to the
+//! ground is `gamma = camber` on the left and `-camber` on the right. A body roll `phi` is
+//! applied as opposite travel of the rig's wheel supports, `z_left = -phi t/2`,
+//! `z_right = +phi t/2`: steer is unchanged by the body's roll to first order, and the
+//! inclination to the ground is the inclination to the body minus `phi`. Each functional is the
+//! average of the two wheels under loads in phase.
 
 use faer::Mat;
 use nalgebra::{DMatrix, DVector, Matrix6, SMatrix, Vector3};
 use serde::Serialize;
 
 use kandc_bushing::Direction;
+use kandc_kinematics::AxleKc;
 
 use crate::alignment::{Side, toe_camber_gradients};
 use crate::assembly::{assemble, deflection_rate};
 use crate::error::Error;
 use crate::solver::kkt_matrix;
 use crate::suspension::SuspensionModel;
-
-/// The K&C coefficients of one axle at its design state.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct AxleCoefficients {
-    /// Roll stiffness at the wheels (springs, anti-roll bar, bushings): roll moment of the
-    /// vertical wheel forces per body roll angle, `K_phi = -(t/2) d(Fz_left - Fz_right)/d phi`.
-    /// Unit: N m/rad, positive.
-    pub roll_stiffness_nm_per_rad: f64,
-    /// Force-based roll-centre height: with the wheel centres held, unit lateral forces at both
-    /// contact patches change the vertical support forces by `dFz`; the height above the ground
-    /// at which the axle's lateral force produces no roll moment is
-    /// `h = t (dFz_right - dFz_left) / (4 Fy)` (Fy per wheel). Unit: m, positive above ground.
-    pub roll_centre_height_m: f64,
-    /// Roll steer `epsilon = d delta / d phi`. Unit: rad/rad.
-    pub roll_steer_rad_per_rad: f64,
-    /// Roll camber `Gamma = d gamma / d phi`, inclination to the ground (top towards +y). A
-    /// wheel fixed to the body has -1. Unit: rad/rad.
-    pub roll_camber_rad_per_rad: f64,
-    /// Lateral-force compliance steer `d delta / d Fy`, force at the contact patch. Unit: rad/N.
-    pub lateral_compliance_steer_rad_per_n: f64,
-    /// Lateral-force compliance camber `d gamma / d Fy`, force at the contact patch. Unit: rad/N.
-    pub lateral_compliance_camber_rad_per_n: f64,
-    /// Aligning-torque compliance steer `d delta / d Mz`, moment about +z. Unit: rad/(N m).
-    pub aligning_compliance_steer_rad_per_nm: f64,
-    /// Longitudinal compliance steer as toe: `d toe / d Fx` (toe-in positive, the same on both
-    /// wheels) for a longitudinal force at the contact patch (braking is `Fx < 0`). Unit: rad/N.
-    pub braking_compliance_toe_rad_per_n: f64,
-    /// `d toe / d Fx` for a longitudinal force at the wheel centre (driving, `Fx > 0`).
-    /// Unit: rad/N.
-    pub driving_compliance_toe_rad_per_n: f64,
-    /// Wheel rate: vertical force at the wheel centre per parallel wheel travel (springs and
-    /// bushings; the bar does not act in parallel travel). Unit: N/m.
-    pub wheel_rate_n_per_m: f64,
-}
-
-impl AxleCoefficients {
-    /// Number of coefficients.
-    pub const COUNT: usize = 10;
-
-    /// Field names, in [`AxleCoefficients::values`] order.
-    pub const NAMES: [&'static str; Self::COUNT] = [
-        "roll_stiffness_nm_per_rad",
-        "roll_centre_height_m",
-        "roll_steer_rad_per_rad",
-        "roll_camber_rad_per_rad",
-        "lateral_compliance_steer_rad_per_n",
-        "lateral_compliance_camber_rad_per_n",
-        "aligning_compliance_steer_rad_per_nm",
-        "braking_compliance_toe_rad_per_n",
-        "driving_compliance_toe_rad_per_n",
-        "wheel_rate_n_per_m",
-    ];
-
-    /// The coefficients as an array, in [`AxleCoefficients::NAMES`] order.
-    #[must_use]
-    pub fn values(&self) -> [f64; Self::COUNT] {
-        [
-            self.roll_stiffness_nm_per_rad,
-            self.roll_centre_height_m,
-            self.roll_steer_rad_per_rad,
-            self.roll_camber_rad_per_rad,
-            self.lateral_compliance_steer_rad_per_n,
-            self.lateral_compliance_camber_rad_per_n,
-            self.aligning_compliance_steer_rad_per_nm,
-            self.braking_compliance_toe_rad_per_n,
-            self.driving_compliance_toe_rad_per_n,
-            self.wheel_rate_n_per_m,
-        ]
-    }
-
-    fn from_values(v: &[f64; Self::COUNT]) -> Self {
-        Self {
-            roll_stiffness_nm_per_rad: v[0],
-            roll_centre_height_m: v[1],
-            roll_steer_rad_per_rad: v[2],
-            roll_camber_rad_per_rad: v[3],
-            lateral_compliance_steer_rad_per_n: v[4],
-            lateral_compliance_camber_rad_per_n: v[5],
-            aligning_compliance_steer_rad_per_nm: v[6],
-            braking_compliance_toe_rad_per_n: v[7],
-            driving_compliance_toe_rad_per_n: v[8],
-            wheel_rate_n_per_m: v[9],
-        }
-    }
-}
 
 /// The derivatives of every coefficient with respect to one bushing stiffness (the same
 /// bushing on both sides of the axle).
@@ -135,9 +48,9 @@ pub struct BushingDerivative {
     /// The stiffness at which the derivative is taken (scale factor included). Unit: N/m or
     /// N m/rad.
     pub stiffness: f64,
-    /// `d coefficient / d k`, in [`AxleCoefficients::NAMES`] order. Unit: the coefficient's
+    /// `d coefficient / d k`, in [`AxleKc::NAMES`] order. Unit: the coefficient's
     /// unit per N/m (or per N m/rad).
-    pub d_dk: [f64; AxleCoefficients::COUNT],
+    pub d_dk: [f64; AxleKc::LEN],
 }
 
 /// A suspension axle prepared for fast K&C evaluations under bushing stiffness scale factors:
@@ -219,7 +132,7 @@ const RHS_FX_WC: usize = 5;
 const N_RHS: usize = 6;
 
 /// Which right-hand side each coefficient reads.
-const COEF_RHS: [usize; AxleCoefficients::COUNT] = [
+const COEF_RHS: [usize; AxleKc::LEN] = [
     RHS_ROLL, RHS_FY, RHS_ROLL, RHS_ROLL, RHS_FY, RHS_FY, RHS_MZ, RHS_FX_CP, RHS_FX_WC, RHS_TRAVEL,
 ];
 
@@ -332,14 +245,14 @@ impl AxleModel {
         b
     }
 
-    /// The coefficient functionals (columns in [`AxleCoefficients::NAMES`] order): each
+    /// The coefficient functionals (columns in [`AxleKc::NAMES`] order): each
     /// coefficient is `L^T x` for the solution `x` of its right-hand side.
     fn functionals(&self, s: f64) -> DMatrix<f64> {
         let sm = &self.suspension;
         let n = sm.model.n_dof();
         let m = sm.model.n_constraints();
         let t = sm.track_m;
-        let mut l = DMatrix::zeros(n + m, AxleCoefficients::COUNT);
+        let mut l = DMatrix::zeros(n + m, AxleKc::LEN);
         for (ci, c) in sm.corners.iter().enumerate() {
             let sign = c.side.sign();
             let (gt, gc) = toe_camber_gradients(&c.spin_axis, c.side);
@@ -388,23 +301,19 @@ impl AxleModel {
 
     /// The K&C coefficients with bushing stiffness scale factors `scales` (one row per bushing
     /// of [`SuspensionModel::bushing_names`], applied to both sides).
-    pub fn coefficients(
-        &self,
-        scales: &[[f64; 6]],
-        solver: LinearSolver,
-    ) -> Result<AxleCoefficients, Error> {
+    pub fn coefficients(&self, scales: &[[f64; 6]], solver: LinearSolver) -> Result<AxleKc, Error> {
         self.check_scales(scales)?;
         let (a, s) = self.kkt(scales);
         let lu = Factor::new(a, solver)?;
         let x = lu.solve(&self.rhs(s))?;
         let l = self.functionals(s);
-        let mut v = [0.0; AxleCoefficients::COUNT];
+        let mut v = [0.0; AxleKc::LEN];
         for (c, val) in v.iter_mut().enumerate() {
             *val = l.column(c).dot(&x.column(COEF_RHS[c]));
         }
         // Inclination to the ground = to the body - phi.
         v[3] -= 1.0;
-        Ok(AxleCoefficients::from_values(&v))
+        Ok(AxleKc::from_array(v))
     }
 
     /// The coefficients and their derivatives with respect to every bushing stiffness (both
@@ -413,14 +322,14 @@ impl AxleModel {
         &self,
         scales: &[[f64; 6]],
         solver: LinearSolver,
-    ) -> Result<(AxleCoefficients, Vec<BushingDerivative>), Error> {
+    ) -> Result<(AxleKc, Vec<BushingDerivative>), Error> {
         self.check_scales(scales)?;
         let (a, s) = self.kkt(scales);
         let lu = Factor::new(a, solver)?;
         let x = lu.solve(&self.rhs(s))?;
         let l = self.functionals(s);
         let z = lu.solve(&l)?;
-        let mut v = [0.0; AxleCoefficients::COUNT];
+        let mut v = [0.0; AxleKc::LEN];
         for (c, val) in v.iter_mut().enumerate() {
             *val = l.column(c).dot(&x.column(COEF_RHS[c]));
         }
@@ -430,7 +339,7 @@ impl AxleModel {
         for (i, name) in self.suspension.bushing_names.iter().enumerate() {
             for d in Direction::ALL {
                 let di = d.index();
-                let mut dd = [0.0; AxleCoefficients::COUNT];
+                let mut dd = [0.0; AxleKc::LEN];
                 for c in &self.suspension.corners {
                     let idx = c.first_bushing + i;
                     let (body, m) = &self.rates[idx];
@@ -455,7 +364,7 @@ impl AxleModel {
                 });
             }
         }
-        Ok((AxleCoefficients::from_values(&v), out))
+        Ok((AxleKc::from_array(v), out))
     }
 
     /// The wheel-centre compliance matrix of the axle (Adams/Car style): rows the
@@ -524,21 +433,6 @@ impl AxleModel {
     }
 }
 
-/// The axle model of one axle of a resolved vehicle (both sides, anti-roll bar, rig supports).
-pub fn axle_model(
-    vehicle: &crate::vehicle::ResolvedVehicle,
-    axle: crate::vehicle::Axle,
-) -> Result<AxleModel, Error> {
-    let input = crate::suspension::from_vehicle::suspension_input(vehicle, axle);
-    let s = SuspensionModel::build(
-        axle.key(),
-        &input,
-        crate::suspension::Layout::Axle,
-        crate::suspension::Joints::Bushings,
-    )?;
-    AxleModel::new(s)
-}
-
 /// The K&C coefficients of `model` with bushing stiffness scale factors `scales` (one row
 /// `[x, y, z, rx, ry, rz]` per bushing of the axle, both sides alike).
 ///
@@ -546,10 +440,7 @@ pub fn axle_model(
 /// sides) it is about 20 % faster than nalgebra's in the criterion bench
 /// (`coefficients/both_axles`: 131 us vs 165 us), though nalgebra factorises a single 52x52
 /// matrix slightly faster (27 us vs 33 us); Newton's single-right-hand-side steps use nalgebra.
-pub fn axle_coefficients(
-    model: &AxleModel,
-    scales: &[[f64; 6]],
-) -> Result<AxleCoefficients, Error> {
+pub fn axle_coefficients(model: &AxleModel, scales: &[[f64; 6]]) -> Result<AxleKc, Error> {
     model.coefficients(scales, LinearSolver::Faer)
 }
 
@@ -557,7 +448,7 @@ pub fn axle_coefficients(
 pub fn coefficient_derivatives(
     model: &AxleModel,
     scales: &[[f64; 6]],
-) -> Result<(AxleCoefficients, Vec<BushingDerivative>), Error> {
+) -> Result<(AxleKc, Vec<BushingDerivative>), Error> {
     model.coefficient_derivatives(scales, LinearSolver::Faer)
 }
 

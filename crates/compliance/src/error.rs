@@ -1,7 +1,6 @@
 //! The crate's error type.
 
-/// Everything that can go wrong in `kandc-compliance` (apart from the vehicle file, whose
-/// errors are in `vehicle`).
+/// Everything that can go wrong in `kandc-compliance`.
 ///
 /// Every variant carries the numbers a caller needs to see what failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -1,7 +1,8 @@
 //! kandc-compliance: the elastokinematic static equilibrium of suspensions with 6-DOF
 //! bushings, the compliance curves of a wheel under tyre loads, and the per-axle K&C
 //! coefficients (with their derivatives with respect to every bushing stiffness) that the
-//! handling model needs; also the vehicle description (`vehicle`).
+//! vehicle models need. A solver only: it reads no file format (`kandc-vehicle` builds its
+//! inputs from the vehicle file) and holds no figure data.
 //!
 //! # The solver
 //! One general static solver ([`solver::solve_equilibrium`]) for any [`model::Model`]: rigid
@@ -13,32 +14,45 @@
 //! Newton on the KKT system `[[K_T, J^T], [J, 0]] [dq; dlambda] = -[r + J^T lambda; g]` with a
 //! dense LU; the tangent is exact (constraint second derivatives included), so Newton converges
 //! in about three iterations. The double wishbone (paper eq 54) and the multi-link (eq 65) are
-//! instances built from the vehicle description ([`suspension`]); a full axle has both sides
-//! and the bar.
+//! built from plain inputs ([`suspension::SuspensionInput`]); a full axle has both sides and the
+//! bar. The K&C coefficients ([`coefficients`]) are [`kandc_kinematics::AxleKc`], the
+//! workspace's one K&C type.
 //!
 //! # Units and conventions
-//! SI inside (m, N, N m, rad); degrees only in [`figure_data`] columns named `_deg`. ISO 8855
-//! axes (x forward, y left, z up), axle frame of the vehicle file. Toe positive toe-in, camber
-//! positive top outboard, steer positive to the left, tyre forces are the ground's on the tyre.
-//! Each coefficient's sign convention is written on its field of
-//! [`coefficients::AxleCoefficients`].
+//! SI throughout (m, N, N m, rad). ISO 8855 axes (x forward, y left, z up) in the axle frame:
+//! origin on the ground below the midpoint of the wheel centres at design ride height; inputs
+//! are for the left side and the right side is their mirror image (y -> -y). Toe positive
+//! toe-in, camber positive top outboard, steer positive to the left, tyre forces are the
+//! ground's on the tyre. Each coefficient's sign convention is written on its field of
+//! [`kandc_kinematics::AxleKc`].
 //!
 //! # Example
+//! A body held by one bush at its reference point: a vertical force deflects it by
+//! `F / k_radial` (the bush axis is along x, so z is a radial direction).
 //! ```
 //! use approx::assert_relative_eq;
-//! use kandc_compliance::coefficients::{axle_coefficients, axle_model};
-//! use kandc_compliance::vehicle::{parse_vehicle, Axle};
+//! use kandc_compliance::model::{Bushing, Load, Model, bush_frame};
+//! use kandc_compliance::solver::{Equilibrium, SolverSettings, solve_equilibrium};
+//! use nalgebra::{Point3, Vector3};
 //!
-//! let text = include_str!("../../../fixtures/vehicles/sedan.toml");
-//! let vehicle = parse_vehicle(text).unwrap().resolve().unwrap();
-//! let front = axle_model(&vehicle, Axle::Front).unwrap();
-//! let c = axle_coefficients(&front, &front.unit_scales()).unwrap();
-//! // A wheel fixed to the body would lean fully with it (-1); the wishbones recover part.
-//! assert!(c.roll_camber_rad_per_rad > -1.0 && c.roll_camber_rad_per_rad < 0.0);
-//! // Bushings twice as stiff in every direction: less lateral-force compliance camber.
-//! let stiff = axle_coefficients(&front, &vec![[2.0; 6]; 4]).unwrap();
-//! assert!(stiff.lateral_compliance_camber_rad_per_n.abs() < c.lateral_compliance_camber_rad_per_n.abs());
-//! assert_relative_eq!(stiff.roll_centre_height_m, c.roll_centre_height_m, max_relative = 0.05);
+//! let (k_axial, k_radial, k_torsion, k_conical) = (3e5, 2e6, 150.0, 450.0);
+//! let mut model = Model { length_scale_m: 0.2, ..Model::default() };
+//! let arm = model.add_body("arm", Point3::origin());
+//! model.bushings.push(Bushing {
+//!     name: "pivot".to_owned(),
+//!     body: arm,
+//!     at: Point3::origin(),
+//!     frame: bush_frame(&Vector3::x()),
+//!     stiffness: [k_axial, k_radial, k_radial, k_torsion, k_conical, k_conical],
+//!     scale: [1.0; 6],
+//!     preload: [0.0; 6],
+//!     curves: None,
+//! });
+//! let load = Load { body: arm, at: Point3::origin(), force: Vector3::new(0.0, 0.0, 500.0), moment: Vector3::zeros() };
+//! let eq = solve_equilibrium(&model, &[load], &Equilibrium::design(&model), &SolverSettings::default())?;
+//! // 500 N / 2e6 N/m = 0.25 mm up.
+//! assert_relative_eq!(eq.state.translation[arm].z, 500.0 / k_radial, max_relative = 1e-9);
+//! # Ok::<(), kandc_compliance::Error>(())
 //! ```
 //!
 //! # What it does not do
@@ -46,8 +60,7 @@
 //! at the contact patch or the wheel centre, the contact patch is a point of the wheel carrier,
 //! the wheel does not roll), no steering input (the rack is fixed), no compliance of the body,
 //! the arms or the tie rod (rigid bodies and ideal joints). A bushing element takes
-//! `kandc_bushing` non-linear tables per direction ([`model::Bushing::curves`]), but the vehicle
-//! file has none, so the vehicle's bushings are linear. The static bushing
+//! `kandc_bushing` non-linear tables per direction ([`model::Bushing::curves`]). The static bushing
 //! loads at design are distributed by stiffness once and kept under stiffness variants (see
 //! [`suspension`]).
 //!
@@ -65,11 +78,9 @@ pub mod assembly;
 pub mod coefficients;
 pub mod curves;
 pub mod error;
-pub mod figure_data;
 pub mod model;
 pub mod so3;
 pub mod solver;
 pub mod suspension;
-pub mod vehicle;
 
 pub use error::Error;

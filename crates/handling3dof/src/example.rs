@@ -55,10 +55,13 @@ pub fn example_sedan_tyres() -> NonlinearTyres {
 /// The example sedan (see the module doc for every value and its source).
 #[must_use]
 pub fn example_sedan() -> VehicleParams {
-    let axle = |roll_stiffness, roll_damping| AxleParams {
-        pneumatic_trail_m: 0.030,
-        roll_camber: -0.8,
-        ..AxleParams::rigid(1.0, roll_stiffness, roll_damping)
+    let axle = |roll_stiffness, roll_damping| {
+        let mut a = AxleParams {
+            pneumatic_trail_m: 0.030,
+            ..AxleParams::rigid(1.0, roll_stiffness, roll_damping)
+        };
+        a.kc.roll_camber = -0.8;
+        a
     };
     let p = VehicleParams {
         mass_kg: 1662.0,

@@ -13,8 +13,7 @@
 //! - a time-domain swept-sine steering simulation and its H1 frequency-response estimate, and
 //!   the ISO 7401 step-steer test ([`sim`], [`estimate`]);
 //! - steady-state constant-radius cornering (ISO 4138) with the linear model or with Magic
-//!   Formula tyres and lateral load transfer ([`steady`], [`tyre`]);
-//! - the data of the paper's Figs 20-21 and 34-41 ([`figures`]).
+//!   Formula tyres and lateral load transfer ([`steady`], [`tyre`]).
 //!
 //! ## Units and conventions
 //!
@@ -22,7 +21,8 @@
 //! only in row types whose field names say so (`roll_gain_deg_per_g`). Axes ISO 8855: x
 //! forward, y left, z up; yaw rate and sideslip positive to the left; **roll positive about +x,
 //! right side down**; road-wheel and steering-wheel angles positive to the left. Each K&C
-//! coefficient's sign is documented on [`AxleParams`]. Delay `tau = -phi / (2 pi f)` with `phi`
+//! coefficient's sign is documented on [`AxleKc`] (`kandc_kinematics::AxleKc`, the workspace's one
+//! K&C type, re-exported here). Delay `tau = -phi / (2 pi f)` with `phi`
 //! the unwrapped phase.
 //!
 //! Where the paper's text is wrong or garbled we say what we do instead: the roll equation's
@@ -56,8 +56,9 @@
 //!
 //! ## What this crate does not do
 //!
-//! It does not compute K&C coefficients (that is `kandc-compliance`; `kandc-study` turns them
-//! into [`VehicleParams`]), and depends on no other kandc crate. The dynamic model is linear:
+//! It does not compute K&C coefficients (that is `kandc-compliance`; `kandc-vehicle` builds
+//! [`VehicleParams`] from a vehicle file), and depends on no other kandc crate except
+//! `kandc-kinematics`, for the plain K&C type alone. The dynamic model is linear:
 //! no tyre relaxation, no roll-rate-induced slip, no unsprung-mass roll, no longitudinal
 //! dynamics, no non-linear tyre in the transient tests (the Magic Formula option serves only
 //! steady-state cornering). It does no IO.
@@ -81,7 +82,6 @@
 pub mod error;
 pub mod estimate;
 pub mod example;
-pub mod figures;
 pub mod frf;
 pub mod model;
 pub mod objectives;
@@ -93,6 +93,7 @@ pub mod tyre;
 
 pub use error::Error;
 pub use frf::{FrfRow, frequency_response};
+pub use kandc_kinematics::AxleKc;
 pub use model::StateSpace;
 pub use objectives::{ObjectiveSettings, Objectives, objectives};
 pub use params::{AxleParams, VehicleParams};

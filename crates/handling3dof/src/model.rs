@@ -97,8 +97,8 @@ impl StateSpace {
         let (cf, cr) = (ef.cornering_n_per_rad, er.cornering_n_per_rad);
         // Roll derivative of each axle force: roll steer through the cornering stiffness and
         // roll camber through the camber stiffness.
-        let yphi_f = cf * p.front.roll_steer + ef.camber_n_per_rad * p.front.roll_camber;
-        let yphi_r = cr * p.rear.roll_steer + er.camber_n_per_rad * p.rear.roll_camber;
+        let yphi_f = cf * p.front.kc.roll_steer + ef.camber_n_per_rad * p.front.kc.roll_camber;
+        let yphi_r = cr * p.rear.kc.roll_steer + er.camber_n_per_rad * p.rear.kc.roll_camber;
         // Derivatives of Y = Y_f + Y_r and N = l_f Y_f - l_r Y_r.
         let y_beta = -(cf + cr);
         let y_r = (-a * cf + b * cr) / v;

@@ -12,6 +12,7 @@
 //! is ISO camber, for the right wheel it is minus ISO camber. A positive camber stiffness then
 //! gives a lateral force towards +y for positive inclination.
 
+use kandc_kinematics::AxleKc;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, finite, non_negative, positive};
@@ -19,8 +20,15 @@ use crate::error::{Error, finite, non_negative, positive};
 /// Standard gravity, m/s^2.
 pub const GRAVITY_M_PER_S2: f64 = 9.806_65;
 
-/// One axle's tyre and K&C data (both wheels alike; the coefficients are the average of the
-/// left and right wheel under in-phase cornering loads, notes/kc-coupling.md section 2).
+/// One axle's tyre data, K&C coefficients and roll damping (both wheels alike).
+///
+/// The K&C coefficients are [`kandc_kinematics::AxleKc`], the workspace's one K&C type (its doc
+/// states every coefficient's definition and sign; each is the average of the left and right
+/// wheel under in-phase cornering loads). The model reads its roll stiffness, roll steer, roll
+/// camber, lateral-force and aligning-torque compliance steer and lateral-force compliance
+/// camber; the roll-centre height enters through [`VehicleParams::with_roll_centres`]; the
+/// longitudinal compliance and the wheel rate have no place in a lateral/yaw/roll model.
+/// In JSON the coefficients are written beside the tyre fields (flattened).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AxleParams {
     /// Cornering stiffness of **one** tyre, `dFy/dalpha` at zero slip and the static load.
@@ -33,30 +41,10 @@ pub struct AxleParams {
     /// Pneumatic trail: the lateral force acts this far behind the contact centre, so the
     /// aligning moment is `Mz = -t Fy`. Unit: m, >= 0. Typical 0.02-0.04.
     pub pneumatic_trail_m: f64,
-    /// Roll steer `epsilon = d delta / d phi` (paper eq 67's `Delta alpha(phi)`): road-wheel steer
-    /// (positive left) per roll angle (positive right side down). Unit: rad/rad. Positive at the
-    /// front steers into a left turn (oversteer); positive at the rear understeers.
-    pub roll_steer: f64,
-    /// Roll camber `Gamma = d gamma / d phi` (paper eq 68's `Delta theta(phi)`): wheel inclination
-    /// to the ground (positive top towards +y) per roll angle. Unit: rad/rad. A wheel fixed to
-    /// the body has `-1` (it leans with the body, out of the turn); double wishbones typically
-    /// `-0.6 ... -0.9`.
-    pub roll_camber: f64,
-    /// Lateral-force compliance steer `d delta / d Fy` of one wheel under a lateral force at its
-    /// own contact patch (paper eq 67's `Delta alpha(Fy)`). Unit: rad/N. Negative (steer out of
-    /// the turn) is compliance understeer at the front; typically -1e-6 ... 0 at the front.
-    pub lateral_compliance_steer_rad_per_n: f64,
-    /// Lateral-force compliance camber `d gamma / d Fy` of one wheel (inclination towards +y per
-    /// lateral force; paper eq 68's `Delta theta(Fy)`). Unit: rad/N. Usually negative (the
-    /// force at the ground tips the wheel top away from it).
-    pub lateral_compliance_camber_rad_per_n: f64,
-    /// Aligning-torque compliance steer `d delta / d Mz` of one wheel (paper eq 67's
-    /// `Delta alpha(T)`). Unit: rad/(N m), usually >= 0 (the moment turns the wheel along it).
-    /// With `Mz = -t Fy` it adds `-t d delta / d Mz` to the lateral compliance steer.
-    pub aligning_compliance_steer_rad_per_n_m: f64,
-    /// Roll stiffness of the axle's suspension (springs, anti-roll bar) about the roll axis.
-    /// Unit: N m/rad, >= 0 (the sum of both axles must exceed `m_s g h_s`).
-    pub roll_stiffness_n_m_per_rad: f64,
+    /// The axle's K&C coefficients (roll stiffness in N m/rad about the roll axis, >= 0; the
+    /// sum of both axles must exceed `m_s g h_s`).
+    #[serde(flatten)]
+    pub kc: AxleKc,
     /// Roll damping of the axle's suspension. Unit: N m s/rad, >= 0.
     pub roll_damping_n_m_s_per_rad: f64,
 }
@@ -75,37 +63,35 @@ impl AxleParams {
             cornering_stiffness_n_per_rad,
             camber_stiffness_n_per_rad: 0.0,
             pneumatic_trail_m: 0.0,
-            roll_steer: 0.0,
-            roll_camber: 0.0,
-            lateral_compliance_steer_rad_per_n: 0.0,
-            lateral_compliance_camber_rad_per_n: 0.0,
-            aligning_compliance_steer_rad_per_n_m: 0.0,
-            roll_stiffness_n_m_per_rad,
+            kc: AxleKc {
+                roll_stiffness_n_m_per_rad,
+                ..AxleKc::default()
+            },
             roll_damping_n_m_s_per_rad,
         }
     }
 
     /// The compliance steer of one wheel per its own lateral force,
-    /// `s = d delta/d Fy - t d delta/d Mz` (rad/N; notes/kc-coupling.md section 3, with
-    /// `Mz = -t Fy`).
+    /// `s = d delta/d Fy - t d delta/d Mz` (rad/N), with the aligning moment `Mz = -t Fy` of a
+    /// tyre with pneumatic trail `t`.
     #[must_use]
     pub fn compliance_steer_rad_per_n(&self) -> f64 {
-        self.lateral_compliance_steer_rad_per_n
-            - self.pneumatic_trail_m * self.aligning_compliance_steer_rad_per_n_m
+        self.kc.lateral_compliance_steer_rad_per_n
+            - self.pneumatic_trail_m * self.kc.aligning_compliance_steer_rad_per_n_m
     }
 
     /// `1 - C s - C_gamma g`: the factor by which compliance divides the tyre's stiffnesses.
     #[must_use]
     pub fn compliance_denominator(&self) -> f64 {
         1.0 - self.cornering_stiffness_n_per_rad * self.compliance_steer_rad_per_n()
-            - self.camber_stiffness_n_per_rad * self.lateral_compliance_camber_rad_per_n
+            - self.camber_stiffness_n_per_rad * self.kc.lateral_compliance_camber_rad_per_n
     }
 
     /// Effective stiffnesses of the whole axle (two tyres) with compliance.
     ///
     /// One wheel's force `Fy = C (alpha + s Fy) + C_gamma (Gamma phi + g Fy)` solves to
     /// `Fy = (C alpha + C_gamma Gamma phi) / (1 - C s - C_gamma g)` (paper eqs 69-71 with the
-    /// toe and camber of eqs 67-68 linearised; notes/kc-coupling.md section 3).
+    /// toe and camber of eqs 67-68 linearised).
     pub fn effective(&self, axle: &'static str) -> Result<EffectiveAxle, Error> {
         let den = self.compliance_denominator();
         if !(den.is_finite() && den > 0.0) {
@@ -131,23 +117,23 @@ impl AxleParams {
             self.camber_stiffness_n_per_rad,
         )?;
         non_negative("pneumatic_trail_m", self.pneumatic_trail_m)?;
-        finite("roll_steer", self.roll_steer)?;
-        finite("roll_camber", self.roll_camber)?;
+        finite("roll_steer", self.kc.roll_steer)?;
+        finite("roll_camber", self.kc.roll_camber)?;
         finite(
             "lateral_compliance_steer_rad_per_n",
-            self.lateral_compliance_steer_rad_per_n,
+            self.kc.lateral_compliance_steer_rad_per_n,
         )?;
         finite(
             "lateral_compliance_camber_rad_per_n",
-            self.lateral_compliance_camber_rad_per_n,
+            self.kc.lateral_compliance_camber_rad_per_n,
         )?;
         finite(
             "aligning_compliance_steer_rad_per_n_m",
-            self.aligning_compliance_steer_rad_per_n_m,
+            self.kc.aligning_compliance_steer_rad_per_n_m,
         )?;
         non_negative(
             "roll_stiffness_n_m_per_rad",
-            self.roll_stiffness_n_m_per_rad,
+            self.kc.roll_stiffness_n_m_per_rad,
         )?;
         non_negative(
             "roll_damping_n_m_s_per_rad",
@@ -217,7 +203,7 @@ impl VehicleParams {
     /// Total roll stiffness `K_phi`, N m/rad.
     #[must_use]
     pub fn roll_stiffness_n_m_per_rad(&self) -> f64 {
-        self.front.roll_stiffness_n_m_per_rad + self.rear.roll_stiffness_n_m_per_rad
+        self.front.kc.roll_stiffness_n_m_per_rad + self.rear.kc.roll_stiffness_n_m_per_rad
     }
 
     /// Total roll damping `C_phi`, N m s/rad.
@@ -374,11 +360,11 @@ mod tests {
     #[test]
     fn effective_stiffness_by_hand() {
         let mut a = AxleParams::rigid(60_000.0, 0.0, 0.0);
-        a.lateral_compliance_steer_rad_per_n = -2e-6;
+        a.kc.lateral_compliance_steer_rad_per_n = -2e-6;
         a.pneumatic_trail_m = 0.03;
-        a.aligning_compliance_steer_rad_per_n_m = 1e-5;
+        a.kc.aligning_compliance_steer_rad_per_n_m = 1e-5;
         a.camber_stiffness_n_per_rad = 3000.0;
-        a.lateral_compliance_camber_rad_per_n = -5e-6;
+        a.kc.lateral_compliance_camber_rad_per_n = -5e-6;
         // s = -2e-6 - 0.03 * 1e-5 = -2.3e-6; den = 1 + 0.138 + 0.015 = 1.153.
         let e = a.effective("front").unwrap();
         assert_relative_eq!(e.cornering_n_per_rad, 120_000.0 / 1.153, epsilon = 1e-6);
@@ -397,12 +383,12 @@ mod tests {
             })
         ));
         let mut p = base();
-        p.front.roll_stiffness_n_m_per_rad = 1000.0;
-        p.rear.roll_stiffness_n_m_per_rad = 1000.0;
+        p.front.kc.roll_stiffness_n_m_per_rad = 1000.0;
+        p.rear.kc.roll_stiffness_n_m_per_rad = 1000.0;
         // m_s g h_s = 1300 * 9.80665 * 0.5 = 6374 > 2000.
         assert!(matches!(p.validate(), Err(Error::RollDivergence { .. })));
         let mut p = base();
-        p.front.lateral_compliance_steer_rad_per_n = 1e-4;
+        p.front.kc.lateral_compliance_steer_rad_per_n = 1e-4;
         assert!(matches!(
             p.validate(),
             Err(Error::ComplianceTooLarge { axle: "front", .. })

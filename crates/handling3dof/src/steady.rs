@@ -50,10 +50,11 @@ pub fn linear_steady_state(
     let yf = p.mass_kg * ay * lr / (lf + lr);
     let yr = p.mass_kg * ay * lf / (lf + lr);
     let phi = roll_gradient(p) * ay;
-    let alpha_f = (yf - ef.camber_n_per_rad * p.front.roll_camber * phi) / ef.cornering_n_per_rad
-        - p.front.roll_steer * phi;
-    let alpha_r = (yr - er.camber_n_per_rad * p.rear.roll_camber * phi) / er.cornering_n_per_rad
-        - p.rear.roll_steer * phi;
+    let alpha_f = (yf - ef.camber_n_per_rad * p.front.kc.roll_camber * phi)
+        / ef.cornering_n_per_rad
+        - p.front.kc.roll_steer * phi;
+    let alpha_r = (yr - er.camber_n_per_rad * p.rear.kc.roll_camber * phi) / er.cornering_n_per_rad
+        - p.rear.kc.roll_steer * phi;
     let beta = p.cg_to_rear_axle_m * kappa - alpha_r;
     let delta = p.wheelbase_m() * kappa + alpha_f - alpha_r;
     Ok((delta, beta, phi))

@@ -239,7 +239,7 @@ fn wheel_force(
     fz: f64,
 ) -> f64 {
     let s = ap.compliance_steer_rad_per_n();
-    let g = ap.lateral_compliance_camber_rad_per_n;
+    let g = ap.kc.lateral_compliance_camber_rad_per_n;
     let cg = tyre.camber_stiffness_per_load_per_rad * fz;
     let mut f = tyre.force_and_slope(slip_rad, fz).0 + cg * incl_rad;
     for _ in 0..50 {
@@ -298,7 +298,7 @@ pub fn axle_slip_angle(
         ),
     };
     let f_req = p.mass_kg * ay * share_force;
-    let dfz = (ap.roll_stiffness_n_m_per_rad * phi
+    let dfz = (ap.kc.roll_stiffness_n_m_per_rad * phi
         + p.sprung_mass_kg * ms_share * h_rc * ay
         + m_u * lt.unsprung_cg_height_m * ay)
         / track;
@@ -311,8 +311,8 @@ pub fn axle_slip_angle(
             load_n: fz_in,
         });
     }
-    let eps_phi = ap.roll_steer * phi;
-    let gam_phi = ap.roll_camber * phi;
+    let eps_phi = ap.kc.roll_steer * phi;
+    let gam_phi = ap.kc.roll_camber * phi;
     // Outer = right wheel: toe-in steers it left (+), ISO camber inclines it towards -y.
     let total = |alpha: f64| {
         let right = wheel_force(

@@ -20,13 +20,13 @@
 //!   roll-centre height (front-view swing arm for the double wishbone, velocity of the contact
 //!   point for the multi-link), bump steer and camber gain (analytic, from the twist).
 //! - Sweeps in parallel travel, opposite travel and body roll, and the per-axle roll steer and
-//!   roll camber the handling model uses ([`sweep`]); the data of the paper's Figs 8–9
-//!   ([`figures`]).
+//!   roll camber of the rigid linkage ([`sweep`]).
+//! - The one K&C coefficient type of the workspace ([`AxleKc`], [`kc`]): computed by
+//!   `kandc-compliance`, read by the vehicle models.
 //!
 //! # Units and conventions
 //!
-//! SI inside (m, rad); degrees and mm only in names that say so (`travel_mm`, `toe_deg` in
-//! [`figures`]). Axes ISO 8855 (x forward, y left, z up), in the axle frame: origin on the
+//! SI inside (m, rad); degrees and mm only in names that say so (`travel_mm`, `toe_deg`). Axes ISO 8855 (x forward, y left, z up), in the axle frame: origin on the
 //! ground below the midpoint of the wheel centres at design ride height. Hardpoints are for the
 //! left side; the right side is the mirror image. Wheel travel positive in bump. Toe positive
 //! toe-in, camber positive top outboard, caster positive top rearward, kingpin inclination
@@ -73,9 +73,10 @@
 pub mod alignment;
 pub mod double_wishbone;
 pub mod error;
-pub mod figures;
+
 pub mod geometry;
 pub mod hardpoints;
+pub mod kc;
 pub mod linkage;
 pub mod multilink;
 pub mod suspension;
@@ -85,6 +86,7 @@ pub use alignment::{caster_kingpin_from_axis, toe_camber_from_spin_axis, toe_cam
 pub use double_wishbone::DoubleWishbone;
 pub use error::KinematicsError;
 pub use geometry::{Line, Pose, Side, Twist};
+pub use kc::{AxleKc, VehicleKc};
 pub use multilink::MultiLink;
 pub use nalgebra;
 pub use suspension::{Method, Suspension, WheelKinematics};

@@ -199,9 +199,10 @@ pub fn sweep_roll(
         .collect())
 }
 
-/// The per-axle K coefficients at design ride height.
+/// The rigid linkage's kinematic coefficients at design ride height (K only: no stiffness, no
+/// compliance; the K&C coefficients of an elastic suspension are [`crate::AxleKc`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AxleCoefficients {
+pub struct KinematicCoefficients {
     /// Roll steer dδ/dφ (rad/rad, δ positive left, φ positive left side up).
     pub roll_steer: f64,
     /// Roll camber dγ/dφ (rad/rad, γ the mean wheel inclination to the ground towards +y).
@@ -218,10 +219,10 @@ pub struct AxleCoefficients {
 pub fn axle_coefficients(
     s: &Suspension,
     method: Method,
-) -> Result<AxleCoefficients, KinematicsError> {
+) -> Result<KinematicCoefficients, KinematicsError> {
     let k = s.at_travel(0.0, method)?;
     let r = roll_point(0.0, s.design_wheel_centre().y, &k, &k);
-    Ok(AxleCoefficients {
+    Ok(KinematicCoefficients {
         roll_steer: r.roll_steer,
         roll_camber: r.roll_camber,
         bump_steer_rad_per_m: k.bump_steer_rad_per_m,

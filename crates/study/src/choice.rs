@@ -24,8 +24,8 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
-use crate::chain::N_OBJECTIVES;
 use crate::problem::SENSES;
+use kandc_vehicle::N_OBJECTIVES;
 
 /// Whether `a` is no worse than `b` in every objective (senses of [`SENSES`]).
 #[must_use]

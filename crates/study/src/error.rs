@@ -5,31 +5,10 @@
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum StudyError {
-    /// The vehicle file could not be parsed, validated or resolved.
-    #[error("the vehicle file is not usable")]
-    Vehicle {
-        /// The vehicle module's error.
-        #[source]
-        source: Box<dyn std::error::Error + Send + Sync + 'static>,
-    },
-    /// The K&C coefficients could not be computed (e.g. an equilibrium that does not converge).
-    #[error("k&c coefficients failed ({stage})")]
-    Compliance {
-        /// What was being computed, e.g. `front axle coefficients`.
-        stage: String,
-        /// The compliance crate's error.
-        #[source]
-        source: Box<dyn std::error::Error + Send + Sync + 'static>,
-    },
-    /// The kinematics needed for a derived value (damper motion ratio) failed.
-    #[error("kinematics failed ({stage})")]
-    Kinematics {
-        /// What was being computed.
-        stage: String,
-        /// The kinematics crate's error.
-        #[source]
-        source: Box<dyn std::error::Error + Send + Sync + 'static>,
-    },
+    /// The vehicle's chain failed: a bad vehicle file (bad input) or a K&C or handling
+    /// computation on it ([`kandc_vehicle::Error::is_bad_input`] tells which).
+    #[error(transparent)]
+    Vehicle(#[from] kandc_vehicle::Error),
     /// The handling model rejected the parameters the chain produced, or is unstable.
     #[error("handling model failed ({stage})")]
     Handling {
@@ -56,16 +35,8 @@ pub enum StudyError {
         /// What is allowed.
         allowed: String,
     },
-    /// A stiffness named by the user does not exist on the vehicle.
-    #[error("no bushing stiffness `{name}` on this vehicle (known: {known})")]
-    UnknownStiffness {
-        /// The name given, e.g. `lca_back.z`.
-        name: String,
-        /// The vehicle's stiffness names, comma-separated.
-        known: String,
-    },
     /// An objective of the chain is not finite or is zero where an elasticity divides by it.
-    #[error("objective f{index} = {value} cannot be used for {what}")]
+    #[error("objective f{index} = {value:.6e} cannot be used for {what}")]
     DegenerateObjective {
         /// 1-based objective number.
         index: usize,
@@ -83,6 +54,17 @@ pub enum StudyError {
 }
 
 impl StudyError {
+    /// Whether the error is bad input (a bad vehicle file, an unknown stiffness, a setting out
+    /// of range), as opposed to a failed computation.
+    #[must_use]
+    pub fn is_bad_input(&self) -> bool {
+        match self {
+            Self::Vehicle(e) => e.is_bad_input(),
+            Self::InvalidSetting { .. } => true,
+            _ => false,
+        }
+    }
+
     /// Wrap a handling-model error with what was being evaluated.
     pub(crate) fn handling(stage: impl Into<String>, source: kandc_handling3dof::Error) -> Self {
         Self::Handling {

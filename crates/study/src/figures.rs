@@ -2,8 +2,8 @@
 //!
 //! A [`Figure`] is an id (`fig04`, also the file stem), a title and panels: [`Chart`]s of
 //! named (x, y) [`Series`] (lines or scatter points of a [`PointClass`]) or [`Heatmap`]s.
-//! [`all_figures`] builds every registered figure from a [`FigureContext`] (the vehicle file's
-//! text and a [`Budget`]); [`to_csv`] writes a figure's data (columns
+//! [`all_figures`] builds every registered figure from a [`FigureContext`] (the resolved
+//! vehicle, its chain, a [`Budget`] and the shared study run); [`to_csv`] writes a figure's data (columns
 //! `panel,series,x,x_unit,y,y_unit`, one row per point or heat-map cell, numbers to 6
 //! significant figures); [`crate::render::render_svg`] draws it.
 //!
@@ -19,19 +19,20 @@ mod alignment;
 mod bushing;
 mod comparison;
 mod compliance;
+mod compliance_data;
 mod context;
 mod csv;
 mod error;
+mod handling_data;
 mod kinematics;
+mod kinematics_data;
 mod model;
 mod optimisation;
 mod registry;
 
 pub use alignment::{FIG20_TOE_DEG, FIG21_CAMBER_DEG, fig20, fig21};
-pub use bushing::{FIG04_ANGLE_MAX_DEG, FIG04_DEFLECTION_MAX_MM, fig04, resolved_vehicle};
-pub use comparison::{
-    comparison_figures, fig34, fig35, fig36, fig37, fig38, fig39, fig40, fig41, nonlinear_tyres,
-};
+pub use bushing::{FIG04_ANGLE_MAX_DEG, FIG04_DEFLECTION_MAX_MM, fig04};
+pub use comparison::{comparison_figures, fig34, fig35, fig36, fig37, fig38, fig39, fig40, fig41};
 pub use compliance::{fig11, fig12, fig14, fig15, fig16, fig17, fig18, fig19};
 pub use context::{Budget, FigureContext, REFERENCE_VEHICLE_TOML};
 pub use csv::{CSV_HEADER, CSV_SIGNIFICANT_FIGURES, format_number, to_csv};

@@ -1,6 +1,6 @@
-//! kandc-study: the study layer of kandc — every figure's data set and its rendering; later
-//! also the sensitivity of every objective to every bushing stiffness and the NSGA-II bushing
-//! optimisation of Gao & Wu (2021).
+//! kandc-study: the study layer of kandc — the sensitivity of every objective to every bushing
+//! stiffness, the NSGA-II bushing optimisation of Gao & Wu (2021) with its chosen solution and
+//! comparison, and every figure's data set and its rendering.
 //!
 //! # What is here
 //!
@@ -8,7 +8,12 @@
 //!   scatter classes, heat maps), its byte-stable CSV form ([`figures::to_csv`]) and the
 //!   registry of every figure the project draws ([`figures::all_figures`],
 //!   [`figures::REGISTRY`]), each built by library code from a [`figures::FigureContext`]
-//!   (the vehicle file's text and budgets).
+//!   (the resolved vehicle, its chain, the budgets and the study run, computed once when a
+//!   figure first needs it). The paper's figure ranges (load sweeps, frequency bands) live
+//!   here, beside the figures, not in the physics crates.
+//! - [`sensitivity`], [`problem`], [`optimisation`], [`choice`], [`study`]: Table 2, the
+//!   bushing optimisation problem on `kandc_moea`, the chosen solution and Table 3, the whole
+//!   study on one vehicle's chain (`kandc_vehicle::Chain`); [`report`]: `report.html`.
 //! - [`render`]: SVG drawing of a figure with plotters' pure-Rust SVG backend
 //!   ([`render::render_svg`]), and the file set of a list of figures
 //!   ([`render::figure_files`]) that both `cargo xtask figures` and `kandc study` write.
@@ -49,8 +54,8 @@
 //! # What this crate does not do
 //!
 //! No file or console IO: it returns figures, CSV text and SVG text; `kandc` (crates/cli) and
-//! `cargo xtask figures` write them. It draws no figure from its own physics: every data set
-//! comes from the vehicle crates' public functions. It reads no font file (plotters is built
+//! `cargo xtask figures` write them. It reads no vehicle file (that is `kandc_vehicle`'s) and
+//! has no physics of its own: every data set comes from the physics crates' public functions. It reads no font file (plotters is built
 //! without `ttf`).
 //!
 //! # References
@@ -62,42 +67,12 @@
 pub mod figures;
 pub mod render;
 
-pub mod chain;
 pub mod choice;
-pub mod compliance_kc;
 pub mod error;
-pub mod kc;
 pub mod optimisation;
-pub mod params;
 pub mod problem;
 pub mod report;
 pub mod sensitivity;
 pub mod study;
 
-pub use chain::{Chain, N_OBJECTIVES};
-pub use compliance_kc::{ComplianceKc, handling_params, handling_params_from, vehicle_chain};
 pub use error::StudyError;
-pub use kc::{AxleKc, KcModel, StiffnessId, VehicleKc};
-
-use figures::{FigureContext, FigureError};
-use render::OutputFile;
-
-/// Every file of `kandc study` at this stage, in order: each registered figure's `<id>.svg`
-/// and `<id>.csv` ([`render::figure_files`]), then `vehicle.json`, the resolved vehicle (the
-/// file's structure in SI units plus the derived bushing stiffnesses, tyre and axle loads) as
-/// pretty-printed JSON. The caller writes them; this function does no IO.
-pub fn study_files(ctx: &FigureContext) -> Result<Vec<OutputFile>, FigureError> {
-    let figures = figures::all_figures(ctx)?;
-    let mut files = render::figure_files(&figures)?;
-    let vehicle = figures::resolved_vehicle(ctx, "vehicle.json")?;
-    let mut json = serde_json::to_string_pretty(&vehicle).map_err(|e| FigureError::BadData {
-        id: "vehicle.json".to_owned(),
-        reason: format!("the resolved vehicle cannot be written as json: {e}"),
-    })?;
-    json.push('\n');
-    files.push(OutputFile {
-        name: "vehicle.json".to_owned(),
-        contents: json,
-    });
-    Ok(files)
-}

@@ -10,14 +10,14 @@ use std::fmt::Write as _;
 use kandc_moea::{Config, Control, Snapshot, StopReason, Termination, optimize_observed};
 use serde::Serialize;
 
-use crate::chain::{Chain, N_OBJECTIVES};
 use crate::choice::{Comparison, choose_solution};
 use crate::error::StudyError;
-use crate::kc::{KcModel, StiffnessId};
 use crate::problem::{
     BushingProblem, DEFAULT_LOWER_BOUND, DEFAULT_MAX_COMPLIANCE_FACTOR, DEFAULT_UPPER_BOUND,
     SENSES, compliance_factors,
 };
+use kandc_vehicle::{Chain, N_OBJECTIVES};
+use kandc_vehicle::{KcModel, StiffnessId};
 
 /// Settings of an optimisation run.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -53,8 +53,8 @@
 use kandc_handling3dof::{AxleParams, VehicleParams};
 use kandc_moea::{Problem, Sense};
 
-use crate::chain::{Chain, N_OBJECTIVES};
-use crate::kc::KcModel;
+use kandc_vehicle::KcModel;
+use kandc_vehicle::{Chain, N_OBJECTIVES};
 
 /// Default lower bound of a scale factor (see the module doc).
 pub const DEFAULT_LOWER_BOUND: f64 = 1e-3;
@@ -140,8 +140,9 @@ impl<'a, M: KcModel> BushingProblem<'a, M> {
 
     /// Evaluate `x`: `Ok(objectives)` or the failure.
     pub fn objectives(&self, x: &[f64]) -> Result<[f64; N_OBJECTIVES], crate::StudyError> {
-        self.chain
-            .objectives(&self.chain.scales_with(&self.vars, x))
+        Ok(self
+            .chain
+            .objectives(&self.chain.scales_with(&self.vars, x))?)
     }
 
     /// Evaluate `x`: the objectives and the compliance-range violation `g_1` (module doc).

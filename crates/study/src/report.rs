@@ -4,9 +4,9 @@
 
 use std::fmt::Write as _;
 
-use crate::chain::N_OBJECTIVES;
 use crate::figures::{Figure, format_number};
 use crate::study::StudyResult;
+use kandc_vehicle::N_OBJECTIVES;
 
 /// Escape text for HTML.
 #[must_use]
@@ -189,7 +189,7 @@ fn vehicle_table(r: &StudyResult) -> String {
         );
         row(
             &format!("{name} roll stiffness"),
-            a.roll_stiffness_n_m_per_rad,
+            a.kc.roll_stiffness_n_m_per_rad,
             "N m/rad",
         );
         row(
@@ -202,21 +202,21 @@ fn vehicle_table(r: &StudyResult) -> String {
             kc.roll_centre_height_m,
             "m",
         );
-        row(&format!("{name} roll steer"), a.roll_steer, "rad/rad");
-        row(&format!("{name} roll camber"), a.roll_camber, "rad/rad");
+        row(&format!("{name} roll steer"), a.kc.roll_steer, "rad/rad");
+        row(&format!("{name} roll camber"), a.kc.roll_camber, "rad/rad");
         row(
             &format!("{name} lateral-force compliance steer"),
-            a.lateral_compliance_steer_rad_per_n,
+            a.kc.lateral_compliance_steer_rad_per_n,
             "rad/N",
         );
         row(
             &format!("{name} lateral-force compliance camber"),
-            a.lateral_compliance_camber_rad_per_n,
+            a.kc.lateral_compliance_camber_rad_per_n,
             "rad/N",
         );
         row(
             &format!("{name} aligning-torque compliance steer"),
-            a.aligning_compliance_steer_rad_per_n_m,
+            a.kc.aligning_compliance_steer_rad_per_n_m,
             "rad/(N m)",
         );
     }

@@ -51,9 +51,9 @@
 
 use serde::Serialize;
 
-use crate::chain::{Chain, N_OBJECTIVES};
 use crate::error::StudyError;
-use crate::kc::{KcModel, StiffnessId};
+use kandc_vehicle::{Chain, N_OBJECTIVES};
+use kandc_vehicle::{KcModel, StiffnessId};
 
 /// Step in `ln k` of the directional central difference of the handling model.
 pub const SENSITIVITY_STEP: f64 = 1e-3;

@@ -19,11 +19,12 @@ use kandc_handling3dof::VehicleParams;
 use kandc_moea::Control;
 use serde::Serialize;
 
-use crate::chain::{Chain, N_OBJECTIVES};
 use crate::error::StudyError;
-use crate::kc::{KcModel, StiffnessId, VehicleKc};
 use crate::optimisation::{OptimisationResult, OptimisationSettings, Progress, optimise};
 use crate::sensitivity::{DEFAULT_SELECTED, SensitivityTable, sensitivity};
+use kandc_kinematics::VehicleKc;
+use kandc_vehicle::{Chain, N_OBJECTIVES};
+use kandc_vehicle::{KcModel, StiffnessId};
 
 /// Settings of a study.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -180,51 +181,14 @@ pub fn run_study_toml(
     settings: &StudySettings,
     progress: &mut dyn FnMut(&Progress) -> Control,
 ) -> Result<StudyResult, StudyError> {
-    let chain = crate::compliance_kc::vehicle_chain(vehicle_toml)?;
+    let chain = kandc_vehicle::vehicle_chain(vehicle_toml)?;
     run_study(&chain, settings, progress)
-}
-
-/// Studies already computed for figures in this process, by vehicle text (default settings).
-static FIGURE_STUDIES: std::sync::Mutex<Vec<(String, std::sync::Arc<StudyResult>)>> =
-    std::sync::Mutex::new(Vec::new());
-
-/// The study behind the registered figures of a context: the context's vehicle with the default
-/// settings (those of `kandc study`, so that the figures match its Table 3), computed once per vehicle text and process (the figures
-/// Figs 22-41 and `fig_sensitivity` share one optimisation run).
-pub fn figure_study(
-    ctx: &crate::figures::FigureContext,
-    id: &str,
-) -> Result<std::sync::Arc<StudyResult>, crate::figures::FigureError> {
-    let mut cache = FIGURE_STUDIES
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
-    if let Some((_, r)) = cache
-        .iter()
-        .find(|(text, _)| text.as_str() == ctx.vehicle_toml.as_ref())
-    {
-        return Ok(r.clone());
-    }
-    let r = run_study_toml(&ctx.vehicle_toml, &StudySettings::default(), &mut |_| {
-        Control::Continue
-    })
-    .map_err(|e| crate::figures::FigureError::Analysis {
-        id: id.to_owned(),
-        stage: "the bushing study".to_owned(),
-        source: Box::new(e),
-    })?;
-    let r = std::sync::Arc::new(r);
-    // Keep the last few vehicles only.
-    if cache.len() >= 4 {
-        cache.remove(0);
-    }
-    cache.push((ctx.vehicle_toml.to_string(), r.clone()));
-    Ok(r)
 }
 
 /// Every figure of a study result: Figs 22-33, the sensitivity heat map, Figs 34-41.
 pub fn study_figures(
     r: &StudyResult,
-    vehicle: &kandc_compliance::vehicle::Vehicle,
+    vehicle: &kandc_vehicle::Vehicle,
 ) -> Result<Vec<crate::figures::Figure>, crate::figures::FigureError> {
     let mut v = crate::figures::optimisation_figures(r);
     v.extend(crate::figures::comparison_figures(r, vehicle)?);
@@ -244,43 +208,26 @@ pub fn study_figure_ids() -> Vec<String> {
 }
 
 /// The study's result as CSV/JSON/HTML files, as `kandc study` writes them:
-/// every registered figure (`<id>.svg`, `<id>.csv`; the study's own figures drawn from `r`,
-/// the others from `ctx`), `vehicle.json` (the resolved vehicle), `table2.csv` (every
-/// stiffness's elasticities), `table3.csv` (original vs optimised), `pareto.csv`,
-/// `history.csv`, `study.json` (settings, chosen solution, sensitivity and K&C as JSON) and
-/// `report.html` (self-contained, every figure inline). No IO.
+/// every registered figure (`<id>.svg`, `<id>.csv`; the study's own figures drawn from the
+/// context's study run, [`FigureContext::with_study`](crate::figures::FigureContext::with_study)),
+/// `vehicle.json` (the resolved vehicle), `table2.csv` (every stiffness's elasticities),
+/// `table3.csv` (original vs optimised), `pareto.csv`, `history.csv`, `study.json` (settings,
+/// chosen solution, sensitivity and K&C as JSON) and `report.html` (self-contained, every
+/// figure inline). No IO.
 pub fn full_study_files(
     ctx: &crate::figures::FigureContext,
-    r: &StudyResult,
 ) -> Result<Vec<crate::render::OutputFile>, crate::figures::FigureError> {
-    use crate::figures::{FigureError, REGISTRY, figure, resolved_vehicle};
+    use crate::figures::{FigureError, all_figures};
     use crate::render::{OutputFile, figure_files, render_svg};
-    let resolved = resolved_vehicle(ctx, "vehicle.json")?;
-    let own = study_figures(r, &resolved.vehicle)?;
-    let own_ids = study_figure_ids();
-    let mut figures = Vec::with_capacity(REGISTRY.len() + own.len());
-    for spec in REGISTRY {
-        if own_ids.iter().any(|id| id == spec.id) {
-            if let Some(f) = own.iter().find(|f| f.id == spec.id) {
-                figures.push(f.clone());
-            }
-        } else {
-            figures.push(figure(spec.id, ctx)?);
-        }
-    }
-    // Study figures not (yet) in the registry are still written.
-    for f in &own {
-        if !figures.iter().any(|g| g.id == f.id) {
-            figures.push(f.clone());
-        }
-    }
+    let r = ctx.study("study.json")?;
+    let figures = all_figures(ctx)?;
     let mut files = figure_files(&figures)?;
     let json_error = |what: &str, e: serde_json::Error| FigureError::BadData {
         id: what.to_owned(),
         reason: format!("cannot be written as json: {e}"),
     };
     let mut vehicle_json =
-        serde_json::to_string_pretty(&resolved).map_err(|e| json_error("vehicle.json", e))?;
+        serde_json::to_string_pretty(ctx.resolved()).map_err(|e| json_error("vehicle.json", e))?;
     vehicle_json.push('\n');
     let mut study_json =
         serde_json::to_string_pretty(r).map_err(|e| json_error("study.json", e))?;
@@ -289,7 +236,7 @@ pub fn full_study_files(
         .iter()
         .map(|f| render_svg(f).map(|s| (f.clone(), s)))
         .collect::<Result<_, _>>()?;
-    let report = crate::report::report_html(r, &svgs, &ctx.vehicle_toml);
+    let report = crate::report::report_html(r, &svgs, ctx.vehicle_toml());
     for (name, contents) in [
         ("vehicle.json", vehicle_json),
         (

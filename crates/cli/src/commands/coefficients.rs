@@ -1,13 +1,15 @@
 //! `kandc coefficients`: both axles' K&C coefficients at the design state (roll stiffness,
 //! roll-centre height, roll steer and camber, lateral-force and aligning-torque compliance
 //! steer and camber, longitudinal compliance toe, wheel rate), by `kandc_compliance`.
-//! Units and signs are those of `kandc_compliance::coefficients::AxleCoefficients`.
+//! Units and signs are those of `kandc_kinematics::AxleKc`.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use kandc_compliance::coefficients::{AxleCoefficients, axle_coefficients, axle_model};
-use kandc_compliance::vehicle::{Axle, parse_vehicle};
+use kandc_compliance::coefficients::axle_coefficients;
+use kandc_kinematics::AxleKc;
+use kandc_vehicle::suspension::axle_model;
+use kandc_vehicle::{Axle, parse_vehicle};
 
 use crate::failure::{CmdResult, Failure};
 
@@ -37,6 +39,22 @@ pub(crate) struct Args {
 }
 
 /// Run `kandc coefficients`.
+/// This command's column names (CSV) and keys (JSON), one per coefficient in
+/// [`AxleKc::NAMES`] order. They are the command's stable output layout, which other tools
+/// read; they spell N m as `nm` and carry `_rad_per_rad` where the library's names do not.
+const COLUMNS: [&str; AxleKc::LEN] = [
+    "roll_stiffness_nm_per_rad",
+    "roll_centre_height_m",
+    "roll_steer_rad_per_rad",
+    "roll_camber_rad_per_rad",
+    "lateral_compliance_steer_rad_per_n",
+    "lateral_compliance_camber_rad_per_n",
+    "aligning_compliance_steer_rad_per_nm",
+    "braking_compliance_toe_rad_per_n",
+    "driving_compliance_toe_rad_per_n",
+    "wheel_rate_n_per_m",
+];
+
 pub(crate) fn run(args: &Args) -> CmdResult {
     let text =
         crate::vehicle_source::vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
@@ -46,7 +64,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         .map_err(Failure::input)?;
     let mut all = Vec::new();
     for axle in [Axle::Front, Axle::Rear] {
-        let m = axle_model(&resolved, axle).map_err(Failure::input)?;
+        let m = axle_model(&resolved, axle).map_err(Failure::vehicle)?;
         let c = axle_coefficients(&m, &m.unit_scales()).map_err(Failure::compute)?;
         all.push((axle, c));
     }
@@ -56,10 +74,12 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             let map: serde_json::Map<String, serde_json::Value> = all
                 .iter()
                 .map(|(a, c)| {
-                    (
-                        a.key().to_owned(),
-                        serde_json::to_value(c).unwrap_or_default(),
-                    )
+                    let fields: serde_json::Map<String, serde_json::Value> = COLUMNS
+                        .iter()
+                        .zip(c.to_array())
+                        .map(|(n, v)| ((*n).to_owned(), serde_json::Value::from(v)))
+                        .collect();
+                    (a.key().to_owned(), serde_json::Value::Object(fields))
                 })
                 .collect();
             out = serde_json::to_string_pretty(&map).map_err(Failure::compute)?;
@@ -67,13 +87,13 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         }
         Format::Csv => {
             out.push_str("axle");
-            for n in AxleCoefficients::NAMES {
+            for n in COLUMNS {
                 let _ = write!(out, ",{n}");
             }
             out.push('\n');
             for (a, c) in &all {
                 out.push_str(a.key());
-                for v in c.values() {
+                for v in c.to_array() {
                     let _ = write!(out, ",{v:.6e}");
                 }
                 out.push('\n');
@@ -81,8 +101,8 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         }
         Format::Table => {
             let _ = writeln!(out, "{:<40} {:>14} {:>14}", "coefficient", "front", "rear");
-            let (f, r) = (all[0].1.values(), all[1].1.values());
-            for (i, n) in AxleCoefficients::NAMES.iter().enumerate() {
+            let (f, r) = (all[0].1.to_array(), all[1].1.to_array());
+            for (i, n) in COLUMNS.iter().enumerate() {
                 let _ = writeln!(out, "{n:<40} {:>14.5e} {:>14.5e}", f[i], r[i]);
             }
         }

@@ -6,12 +6,12 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use kandc_compliance::coefficients::{LinearSolver, axle_model};
+use kandc_compliance::coefficients::LinearSolver;
 use kandc_compliance::curves::{LoadKind, LoadMode, range_values, sweep};
 use kandc_compliance::solver::SolverSettings;
-use kandc_compliance::suspension::from_vehicle::suspension_input;
-use kandc_compliance::suspension::{Joints, Layout, SuspensionModel};
-use kandc_compliance::vehicle::{Axle as VehicleAxle, parse_vehicle};
+use kandc_compliance::suspension::{Joints, Layout};
+use kandc_vehicle::suspension::{axle_model, suspension_model};
+use kandc_vehicle::{Axle as VehicleAxle, parse_vehicle};
 
 use crate::failure::{CmdResult, Failure};
 
@@ -97,7 +97,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     };
     let mut out = String::new();
     if args.matrix {
-        let m = axle_model(&resolved, axle).map_err(Failure::compute)?;
+        let m = axle_model(&resolved, axle).map_err(Failure::vehicle)?;
         let c = m
             .wheel_centre_compliance(&m.unit_scales(), LinearSolver::Nalgebra)
             .map_err(Failure::compute)?;
@@ -135,13 +135,8 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             Mode::Parallel => LoadMode::Parallel,
             Mode::Opposite => LoadMode::Opposite,
         };
-        let model = SuspensionModel::build(
-            axle.key(),
-            &suspension_input(&resolved, axle),
-            Layout::Axle,
-            Joints::Bushings,
-        )
-        .map_err(Failure::input)?;
+        let model = suspension_model(&resolved, axle, Layout::Axle, Joints::Bushings)
+            .map_err(Failure::vehicle)?;
         let pts = sweep(&model, kind, mode, &values, &SolverSettings::default())
             .map_err(Failure::compute)?;
         out.push_str(if kind == LoadKind::Aligning {

@@ -6,22 +6,22 @@
 //! # Where the parameters come from
 //!
 //! Everything comes from the vehicle file through the study crate's chain
-//! ([`kandc_study::vehicle_chain`]): the masses, inertias, axle positions, steering ratio, test
+//! ([`kandc_vehicle::vehicle_chain`]): the masses, inertias, axle positions, steering ratio, test
 //! speed and tyres from its `[body]`, `[steering]`, `[test]` and `[tyres]` tables, and the
 //! suspension's own K&C at design (roll-centre heights, roll steer and camber, lateral and
 //! aligning-moment compliance steer and camber, roll stiffness with the anti-roll bar) from the
 //! compliance solver on the hardpoints and bushings, with the roll damping from the dampers
-//! (the mapping of every field is in `kandc_study::params`). The non-linear tyre option
+//! (the mapping of every field is in `kandc_vehicle::params`). The non-linear tyre option
 //! (`kandc steady --tyre magic-formula`) is the file's PAC2002 lateral characteristic with
 //! lateral load transfer through the same roll-centre heights
-//! ([`kandc_study::figures::nonlinear_tyres`]).
+//! ([`kandc_vehicle::params::nonlinear_tyres`]).
 
 use std::path::PathBuf;
 
 use anyhow::Context;
 use kandc_handling3dof::tyre::NonlinearTyres;
 use kandc_handling3dof::{VehicleParams, frequency_response};
-use kandc_study::{KcModel, StudyError};
+use kandc_vehicle::KcModel;
 use serde::Serialize;
 
 use crate::failure::{CmdResult, Failure};
@@ -100,7 +100,7 @@ impl Setup {
         speed_kmh: Option<f64>,
     ) -> Result<Self, Failure> {
         let text = crate::vehicle_source::vehicle_text(path).map_err(Failure::input)?;
-        let mut s = handling_setup(&text).map_err(study_failure)?;
+        let mut s = handling_setup(&text).map_err(Failure::vehicle)?;
         if let Some(v) = speed_kmh {
             if !(v.is_finite() && v > 0.0 && v <= 500.0) {
                 return Err(Failure::out_of_range(
@@ -116,33 +116,16 @@ impl Setup {
     }
 }
 
-/// A study error as a command failure: the vehicle file or a setting is bad input (exit 2);
-/// a K&C computation or a handling model that fails is a computation failure (exit 1).
-fn study_failure(e: StudyError) -> Failure {
-    let bad_input = matches!(
-        e,
-        StudyError::Vehicle { .. }
-            | StudyError::InvalidSetting { .. }
-            | StudyError::UnknownStiffness { .. }
-    );
-    let e = anyhow::Error::new(e).context("the vehicle's handling parameters");
-    if bad_input {
-        Failure::input(e)
-    } else {
-        Failure::compute(e)
-    }
-}
-
 /// The handling parameters and non-linear tyres of the vehicle file's text, with the
 /// suspension's own K&C at design (see the module doc).
-pub(crate) fn handling_setup(text: &str) -> Result<Setup, StudyError> {
-    let chain = kandc_study::vehicle_chain(text)?;
+pub(crate) fn handling_setup(text: &str) -> Result<Setup, kandc_vehicle::Error> {
+    let chain = kandc_vehicle::vehicle_chain(text)?;
     let kc = chain.model.coefficients(&chain.design_scales())?;
     let params = chain.params_of_kc(&kc)?;
     let v = &chain.resolved.vehicle;
     Ok(Setup {
         params,
-        tyres: kandc_study::figures::nonlinear_tyres(v, &kc),
+        tyres: kandc_vehicle::params::nonlinear_tyres(v, &kc),
         sweep_min_hz: v.test.sweep_min_hz,
         sweep_max_hz: v.test.sweep_max_hz,
     })
@@ -236,7 +219,7 @@ mod tests {
     #[test]
     fn a_broken_vehicle_file_is_bad_input() {
         let e = handling_setup("schema_version = 1").err().unwrap();
-        assert!(matches!(e, StudyError::Vehicle { .. }), "{e}");
+        assert!(e.is_bad_input(), "{e}");
     }
 
     #[test]

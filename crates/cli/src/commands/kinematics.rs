@@ -115,7 +115,7 @@ fn parse_travel(spec: &str) -> anyhow::Result<Vec<f64>> {
 
 /// The axle's suspension from the validated vehicle file.
 fn suspension(text: &str, axle: Axle) -> Result<Suspension, Failure> {
-    let vehicle = kandc_compliance::vehicle::parse_vehicle(text).map_err(Failure::input)?;
+    let vehicle = kandc_vehicle::parse_vehicle(text).map_err(Failure::input)?;
     match axle {
         Axle::Front => vehicle.front_kinematics(),
         Axle::Rear => vehicle.rear_kinematics(),

@@ -26,10 +26,9 @@ use kandc_study::optimisation::{
 };
 use kandc_study::sensitivity::{DEFAULT_SELECTED, sensitivity};
 use kandc_study::study::{StudySettings, select_vars};
-use kandc_study::vehicle_chain;
+use kandc_vehicle::vehicle_chain;
 use serde::Serialize;
 
-use super::sensitivity::study_failure;
 use crate::failure::{CmdResult, Failure};
 use crate::optimisation_args::OptimisationArgs;
 use crate::output::write_files;
@@ -162,13 +161,13 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         vars: args.vars.clone(),
     };
     settings.optimisation.validate().map_err(Failure::input)?;
-    let chain = vehicle_chain(&text).map_err(study_failure)?;
-    let table = sensitivity(&chain).map_err(study_failure)?;
-    let vars = select_vars(chain.stiffnesses(), &table, &settings).map_err(study_failure)?;
+    let chain = vehicle_chain(&text).map_err(Failure::vehicle)?;
+    let table = sensitivity(&chain).map_err(Failure::study)?;
+    let vars = select_vars(chain.stiffnesses(), &table, &settings).map_err(Failure::study)?;
     let stop = interrupt_flag();
     let mut progress = progress_callback(args.optimisation.gens, stop);
     let r =
-        optimise(&chain, &vars, &settings.optimisation, &mut progress).map_err(study_failure)?;
+        optimise(&chain, &vars, &settings.optimisation, &mut progress).map_err(Failure::study)?;
     write_all(&args.out, &chain.resolved.vehicle.name, &r).map_err(Failure::compute)?;
     if let Some(note) = r
         .compliance_factors

@@ -14,7 +14,7 @@ use std::path::PathBuf;
 
 use kandc_study::sensitivity::{DEFAULT_SELECTED, StiffnessSensitivity, sensitivity};
 use kandc_study::study::table2_csv;
-use kandc_study::{StudyError, vehicle_chain};
+use kandc_vehicle::vehicle_chain;
 use serde::Serialize;
 
 use crate::failure::{CmdResult, Failure};
@@ -55,21 +55,11 @@ struct Report<'a> {
     rows: &'a [StiffnessSensitivity],
 }
 
-/// Map a study error to the exit-code policy: a bad vehicle is bad input, the rest failed.
-pub(crate) fn study_failure(e: StudyError) -> Failure {
-    match e {
-        StudyError::Vehicle { .. }
-        | StudyError::UnknownStiffness { .. }
-        | StudyError::InvalidSetting { .. } => Failure::input(e),
-        other => Failure::compute(other),
-    }
-}
-
 /// Run `kandc sensitivity`.
 pub(crate) fn run(args: &Args) -> CmdResult {
     let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
-    let chain = vehicle_chain(&text).map_err(study_failure)?;
-    let table = sensitivity(&chain).map_err(study_failure)?;
+    let chain = vehicle_chain(&text).map_err(Failure::vehicle)?;
+    let table = sensitivity(&chain).map_err(Failure::study)?;
     let selected = table.most_influential(args.select);
     let out = match args.format {
         Format::Csv => table2_csv(&table, &selected),
@@ -79,7 +69,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
                 objectives: table.objectives,
                 selected: selected
                     .iter()
-                    .map(kandc_study::StiffnessId::name)
+                    .map(kandc_vehicle::StiffnessId::name)
                     .collect(),
                 rows: &table.rows,
             };

@@ -19,10 +19,9 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use kandc_study::figures::{FigureContext, FigureError};
 use kandc_study::render::OutputFile;
-use kandc_study::study::{StudySettings, full_study_files, run_study_toml};
+use kandc_study::study::{StudySettings, full_study_files, run_study};
 
 use super::optimize::{interrupt_flag, progress_callback};
-use super::sensitivity::study_failure;
 use crate::failure::{CmdResult, Failure};
 use crate::optimisation_args::OptimisationArgs;
 use crate::output::{emit, write_atomic};
@@ -59,7 +58,12 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     settings.optimisation.validate().map_err(Failure::input)?;
     let stop = interrupt_flag();
     let mut progress = progress_callback(args.optimisation.gens, stop);
-    let result = run_study_toml(&text, &settings, &mut progress).map_err(study_failure)?;
+    let figure_failure = |e: FigureError| match e {
+        FigureError::Vehicle { .. } => Failure::input(e),
+        other => Failure::compute(other),
+    };
+    let ctx = FigureContext::new(&text).map_err(figure_failure)?;
+    let result = run_study(ctx.chain(), &settings, &mut progress).map_err(Failure::study)?;
     let o = &result.optimisation;
     if let Some(note) = o
         .compliance_factors
@@ -73,11 +77,8 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             result.optimisation.generations_run
         );
     }
-    let ctx = FigureContext::with_vehicle(text);
-    let files = full_study_files(&ctx, &result).map_err(|e| match e {
-        FigureError::Vehicle { .. } => Failure::input(e),
-        other => Failure::compute(other),
-    })?;
+    let ctx = ctx.with_study(result);
+    let files = full_study_files(&ctx).map_err(figure_failure)?;
     write_files(&args.out, &files).map_err(Failure::compute)?;
     Ok(())
 }

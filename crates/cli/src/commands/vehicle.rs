@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use kandc_compliance::vehicle::{ResolvedVehicle, parse_vehicle};
+use kandc_vehicle::{ResolvedVehicle, parse_vehicle};
 
 use crate::failure::{CmdResult, Failure};
 
@@ -95,14 +95,14 @@ fn toml_summary(r: &ResolvedVehicle) -> anyhow::Result<String> {
         test_speed_m_per_s: f64,
         front_axle_load_n: f64,
         rear_axle_load_n: f64,
-        front_tyre: &'a kandc_compliance::vehicle::ResolvedTyre,
-        rear_tyre: &'a kandc_compliance::vehicle::ResolvedTyre,
-        bushings: &'a [kandc_compliance::vehicle::ResolvedBushing],
+        front_tyre: &'a kandc_vehicle::ResolvedTyre,
+        rear_tyre: &'a kandc_vehicle::ResolvedTyre,
+        bushings: &'a [kandc_vehicle::ResolvedBushing],
     }
     #[derive(serde::Serialize)]
     struct Summary<'a> {
         derived: Derived<'a>,
-        vehicle: &'a kandc_compliance::vehicle::Vehicle,
+        vehicle: &'a kandc_vehicle::Vehicle,
     }
     let summary = Summary {
         derived: Derived {

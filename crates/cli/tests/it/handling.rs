@@ -3,7 +3,7 @@
 
 use crate::{kandc, kandc_ok};
 
-use kandc_study::{N_OBJECTIVES, vehicle_chain};
+use kandc_vehicle::{N_OBJECTIVES, vehicle_chain};
 
 /// The reference vehicle file, read the way a user passes it (`--vehicle FILE`).
 const SEDAN: &str = concat!(

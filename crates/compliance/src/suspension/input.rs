@@ -1,7 +1,7 @@
 //! What the suspension builders need, in plain types (SI units, left side, axle frame).
 //!
-//! These are filled from the vehicle description (see [`crate::suspension::from_vehicle`]) or
-//! directly by a caller that has its own data.
+//! `kandc-vehicle` fills them from the vehicle file; any other caller may fill them from its
+//! own data.
 
 use kandc_kinematics::hardpoints::{DoubleWishboneHardpoints, MultiLinkMembers, UprightHardpoints};
 use nalgebra::{Point3, Vector3};

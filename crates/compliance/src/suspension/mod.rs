@@ -13,7 +13,6 @@
 //! the design state, and hence every K&C coefficient's derivative, exact.
 
 pub mod build;
-pub mod from_vehicle;
 pub mod input;
 
 use nalgebra::{DMatrix, DVector, Point3};

@@ -1,8 +1,5 @@
-//! Integration tests of kandc-compliance (one binary).
+//! Integration tests of kandc-compliance (one binary), on hand-built models. The checks on the
+//! reference vehicle's axles live in kandc-vehicle's tests, which can read the vehicle file.
 
-mod checks;
 mod closed_form;
-mod common;
-mod derivatives;
-mod figures;
 mod tangent;

@@ -11,14 +11,14 @@ pub(crate) fn sedan() -> VehicleParams {
 /// The example sedan with every K&C term switched on at realistic magnitudes.
 pub(crate) fn sedan_with_kc() -> VehicleParams {
     let mut p = sedan();
-    p.front.roll_steer = -0.08;
-    p.rear.roll_steer = 0.05;
-    p.front.lateral_compliance_steer_rad_per_n = -1.5e-6;
-    p.rear.lateral_compliance_steer_rad_per_n = 0.5e-6;
-    p.front.lateral_compliance_camber_rad_per_n = -4e-6;
-    p.rear.lateral_compliance_camber_rad_per_n = -3e-6;
-    p.front.aligning_compliance_steer_rad_per_n_m = 2e-5;
-    p.rear.aligning_compliance_steer_rad_per_n_m = 5e-6;
+    p.front.kc.roll_steer = -0.08;
+    p.rear.kc.roll_steer = 0.05;
+    p.front.kc.lateral_compliance_steer_rad_per_n = -1.5e-6;
+    p.rear.kc.lateral_compliance_steer_rad_per_n = 0.5e-6;
+    p.front.kc.lateral_compliance_camber_rad_per_n = -4e-6;
+    p.rear.kc.lateral_compliance_camber_rad_per_n = -3e-6;
+    p.front.kc.aligning_compliance_steer_rad_per_n_m = 2e-5;
+    p.rear.kc.aligning_compliance_steer_rad_per_n_m = 5e-6;
     p.roll_yaw_product_kg_m2 = 30.0;
     p
 }

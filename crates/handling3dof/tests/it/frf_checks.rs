@@ -286,13 +286,13 @@ proptest::proptest! {
         g_f in -6e-6..0.0_f64, ixz in -50.0..50.0_f64, v in 10.0..45.0_f64,
     ) {
         let mut p = sedan().at_speed(v);
-        p.front.roll_steer = eps_f;
-        p.rear.roll_steer = eps_r;
-        p.front.roll_camber = gam_f;
-        p.rear.roll_camber = gam_r;
-        p.front.lateral_compliance_steer_rad_per_n = s_f;
-        p.rear.lateral_compliance_steer_rad_per_n = s_r;
-        p.front.lateral_compliance_camber_rad_per_n = g_f;
+        p.front.kc.roll_steer = eps_f;
+        p.rear.kc.roll_steer = eps_r;
+        p.front.kc.roll_camber = gam_f;
+        p.rear.kc.roll_camber = gam_r;
+        p.front.kc.lateral_compliance_steer_rad_per_n = s_f;
+        p.rear.kc.lateral_compliance_steer_rad_per_n = s_r;
+        p.front.kc.lateral_compliance_camber_rad_per_n = g_f;
         p.roll_yaw_product_kg_m2 = ixz;
         // Unstable draws (beyond the critical speed) have no objectives: skipped, not passed;
         // a stable draw must have them.

@@ -65,7 +65,7 @@
 //! above with `d/dt -> j omega`: no state space, no transfer-function polynomials.
 
 use kandc_handling3dof::objectives::PeakLocation;
-use kandc_handling3dof::{AxleParams, VehicleParams, objectives};
+use kandc_handling3dof::{AxleKc, AxleParams, VehicleParams, objectives};
 use nalgebra::Complex;
 
 use crate::common::sedan;
@@ -94,14 +94,14 @@ struct AxleForce {
 fn axle_force(ax: &AxleParams, x: f64, v: f64, steered: bool) -> AxleForce {
     let c = ax.cornering_stiffness_n_per_rad;
     let cg = ax.camber_stiffness_n_per_rad;
-    let s = ax.lateral_compliance_steer_rad_per_n
-        - ax.pneumatic_trail_m * ax.aligning_compliance_steer_rad_per_n_m;
-    let g = ax.lateral_compliance_camber_rad_per_n;
+    let s = ax.kc.lateral_compliance_steer_rad_per_n
+        - ax.pneumatic_trail_m * ax.kc.aligning_compliance_steer_rad_per_n_m;
+    let g = ax.kc.lateral_compliance_camber_rad_per_n;
     let k = 2.0 / (1.0 - c * s - cg * g);
     AxleForce {
         beta: -k * c,
         r: -k * c * x / v,
-        phi: k * (c * ax.roll_steer + cg * ax.roll_camber),
+        phi: k * (c * ax.kc.roll_steer + cg * ax.kc.roll_camber),
         delta: if steered { k * c } else { 0.0 },
     }
 }
@@ -147,7 +147,7 @@ impl Model {
             iz: p.yaw_inertia_kg_m2,
             iphi: p.roll_inertia_kg_m2,
             ixz: p.roll_yaw_product_kg_m2,
-            k_net: p.front.roll_stiffness_n_m_per_rad + p.rear.roll_stiffness_n_m_per_rad
+            k_net: p.front.kc.roll_stiffness_n_m_per_rad + p.rear.kc.roll_stiffness_n_m_per_rad
                 - ms_hs * G,
             c_phi: p.front.roll_damping_n_m_s_per_rad + p.rear.roll_damping_n_m_s_per_rad,
             v,
@@ -303,11 +303,11 @@ fn independent_objectives(p: &VehicleParams) -> [f64; 6] {
 /// (Gillespie ch. 6; Milliken RCVD ch. 5), with `dphi/da_y = m_s h_s / (K_phi - m_s g h_s)`.
 fn textbook_understeer(p: &VehicleParams) -> f64 {
     let eff = |ax: &AxleParams| {
-        let s = ax.lateral_compliance_steer_rad_per_n
-            - ax.pneumatic_trail_m * ax.aligning_compliance_steer_rad_per_n_m;
+        let s = ax.kc.lateral_compliance_steer_rad_per_n
+            - ax.pneumatic_trail_m * ax.kc.aligning_compliance_steer_rad_per_n_m;
         let den = 1.0
             - ax.cornering_stiffness_n_per_rad * s
-            - ax.camber_stiffness_n_per_rad * ax.lateral_compliance_camber_rad_per_n;
+            - ax.camber_stiffness_n_per_rad * ax.kc.lateral_compliance_camber_rad_per_n;
         2.0 * ax.cornering_stiffness_n_per_rad / den
     };
     let (a, b) = (p.cg_to_front_axle_m, p.cg_to_rear_axle_m);
@@ -316,11 +316,12 @@ fn textbook_understeer(p: &VehicleParams) -> f64 {
     let tyres = p.mass_kg * (b / cf - a / cr) / l;
     let ms_hs = p.sprung_mass_kg * p.sprung_height_above_roll_axis_m;
     let roll_gain = ms_hs
-        / (p.front.roll_stiffness_n_m_per_rad + p.rear.roll_stiffness_n_m_per_rad - ms_hs * G);
+        / (p.front.kc.roll_stiffness_n_m_per_rad + p.rear.kc.roll_stiffness_n_m_per_rad
+            - ms_hs * G);
     // An axle's lateral force per roll angle, as an equivalent steer: epsilon + C_g Gamma / C.
     let steer = |ax: &AxleParams| {
-        ax.roll_steer
-            + ax.camber_stiffness_n_per_rad * ax.roll_camber / ax.cornering_stiffness_n_per_rad
+        ax.kc.roll_steer
+            + ax.camber_stiffness_n_per_rad * ax.kc.roll_camber / ax.cornering_stiffness_n_per_rad
     };
     tyres + (steer(&p.rear) - steer(&p.front)) * roll_gain
 }
@@ -328,14 +329,14 @@ fn textbook_understeer(p: &VehicleParams) -> f64 {
 /// The example sedan with large K&C terms: roll steer, compliance steer and camber, I_xz.
 fn sedan_large_kc() -> VehicleParams {
     let mut p = sedan();
-    p.front.roll_steer = -0.15;
-    p.rear.roll_steer = 0.10;
-    p.front.lateral_compliance_steer_rad_per_n = -3e-6;
-    p.rear.lateral_compliance_steer_rad_per_n = 1e-6;
-    p.front.lateral_compliance_camber_rad_per_n = -6e-6;
-    p.rear.lateral_compliance_camber_rad_per_n = -4e-6;
-    p.front.aligning_compliance_steer_rad_per_n_m = 3e-5;
-    p.rear.aligning_compliance_steer_rad_per_n_m = 1e-5;
+    p.front.kc.roll_steer = -0.15;
+    p.rear.kc.roll_steer = 0.10;
+    p.front.kc.lateral_compliance_steer_rad_per_n = -3e-6;
+    p.rear.kc.lateral_compliance_steer_rad_per_n = 1e-6;
+    p.front.kc.lateral_compliance_camber_rad_per_n = -6e-6;
+    p.rear.kc.lateral_compliance_camber_rad_per_n = -4e-6;
+    p.front.kc.aligning_compliance_steer_rad_per_n_m = 3e-5;
+    p.rear.kc.aligning_compliance_steer_rad_per_n_m = 1e-5;
     p.roll_yaw_product_kg_m2 = 60.0;
     p
 }
@@ -344,9 +345,9 @@ fn sedan_large_kc() -> VehicleParams {
 /// gain peaks at 0 Hz and grows steeply towards the critical speed at 140 km/h).
 fn sedan_oversteering() -> VehicleParams {
     let mut p = sedan();
-    p.front.roll_steer = 0.10;
-    p.rear.roll_steer = -0.05;
-    p.rear.lateral_compliance_steer_rad_per_n = -2e-6;
+    p.front.kc.roll_steer = 0.10;
+    p.rear.kc.roll_steer = -0.05;
+    p.rear.kc.lateral_compliance_steer_rad_per_n = -2e-6;
     p.roll_yaw_product_kg_m2 = -40.0;
     p
 }
@@ -370,24 +371,30 @@ fn reference_vehicle_own_kc() -> VehicleParams {
             cornering_stiffness_n_per_rad: 71_739.236_449_478_63,
             camber_stiffness_n_per_rad: 3_768.396_071_361_164,
             pneumatic_trail_m: 0.03,
-            roll_steer: -0.056_458_483_328_230_31,
-            roll_camber: -0.693_302_217_888_241_4,
-            lateral_compliance_steer_rad_per_n: 8.882_458_434_432_523e-7,
-            lateral_compliance_camber_rad_per_n: -2.085_153_560_607_127e-6,
-            aligning_compliance_steer_rad_per_n_m: 2.081_409_686_923_667_3e-5,
-            roll_stiffness_n_m_per_rad: 42_509.249_088_880_58,
+            kc: AxleKc {
+                roll_steer: -0.056_458_483_328_230_31,
+                roll_camber: -0.693_302_217_888_241_4,
+                lateral_compliance_steer_rad_per_n: 8.882_458_434_432_523e-7,
+                lateral_compliance_camber_rad_per_n: -2.085_153_560_607_127e-6,
+                aligning_compliance_steer_rad_per_n_m: 2.081_409_686_923_667_3e-5,
+                roll_stiffness_n_m_per_rad: 42_509.249_088_880_58,
+                ..AxleKc::default()
+            },
             roll_damping_n_m_s_per_rad: 4_605.228_859_369_916,
         },
         rear: AxleParams {
             cornering_stiffness_n_per_rad: 79_728.768_455_895_86,
             camber_stiffness_n_per_rad: 4_380.930_078_638_837,
             pneumatic_trail_m: 0.03,
-            roll_steer: 0.001_196_435_136_205_829_4,
-            roll_camber: -0.560_705_021_187_709_6,
-            lateral_compliance_steer_rad_per_n: 5.133_371_260_306_823e-6,
-            lateral_compliance_camber_rad_per_n: -7.087_137_658_485_92e-6,
-            aligning_compliance_steer_rad_per_n_m: 1.600_209_395_895_046_3e-5,
-            roll_stiffness_n_m_per_rad: 35_207.650_946_073_47,
+            kc: AxleKc {
+                roll_steer: 0.001_196_435_136_205_829_4,
+                roll_camber: -0.560_705_021_187_709_6,
+                lateral_compliance_steer_rad_per_n: 5.133_371_260_306_823e-6,
+                lateral_compliance_camber_rad_per_n: -7.087_137_658_485_92e-6,
+                aligning_compliance_steer_rad_per_n_m: 1.600_209_395_895_046_3e-5,
+                roll_stiffness_n_m_per_rad: 35_207.650_946_073_47,
+                ..AxleKc::default()
+            },
             roll_damping_n_m_s_per_rad: 9_521.440_540_088_512,
         },
         steering_ratio: 16.0,
@@ -430,8 +437,8 @@ fn independent_model_has_the_single_track_limit() {
     // (Cramer on the two equations of Abe ch. 3), and its DC value V / (L (1 + K V^2)).
     let mut p = sedan();
     p.sprung_height_above_roll_axis_m = 0.0;
-    p.front.roll_camber = 0.0;
-    p.rear.roll_camber = 0.0;
+    p.front.kc.roll_camber = 0.0;
+    p.rear.kc.roll_camber = 0.0;
     let m = Model::new(&p);
     let (a, b) = (p.cg_to_front_axle_m, p.cg_to_rear_axle_m);
     let l = a + b;
@@ -472,7 +479,8 @@ fn independent_model_steady_state_has_the_textbook_understeer() {
             assert!((h.yaw_rate.re - want).abs() < 1e-9 * want, "{kmh} km/h");
             // Steady state: the roll equation alone, phi = m_s h_s a_y / (K_phi - m_s g h_s).
             let ms_hs = p.sprung_mass_kg * p.sprung_height_above_roll_axis_m;
-            let k_phi = p.front.roll_stiffness_n_m_per_rad + p.rear.roll_stiffness_n_m_per_rad;
+            let k_phi =
+                p.front.kc.roll_stiffness_n_m_per_rad + p.rear.kc.roll_stiffness_n_m_per_rad;
             let roll = h.lat_acc * ms_hs / (k_phi - ms_hs * G);
             assert!((h.roll - roll).norm() < 1e-9 * roll.norm(), "{kmh} km/h");
         }
@@ -481,10 +489,10 @@ fn independent_model_steady_state_has_the_textbook_understeer() {
     // with the body roll into the turn) and front roll steer negative add understeer.
     let base = textbook_understeer(&sedan());
     let mut p = sedan();
-    p.front.roll_steer = -0.1;
+    p.front.kc.roll_steer = -0.1;
     assert!(textbook_understeer(&p) > base);
     let mut p = sedan();
-    p.front.lateral_compliance_steer_rad_per_n = -2e-6;
+    p.front.kc.lateral_compliance_steer_rad_per_n = -2e-6;
     assert!(textbook_understeer(&p) > base);
 }
 
@@ -531,7 +539,7 @@ fn roll_gain_per_lat_acc_has_its_closed_form() {
         let mut p = p;
         p.roll_yaw_product_kg_m2 = 0.0;
         let ms_hs = p.sprung_mass_kg * p.sprung_height_above_roll_axis_m;
-        let k = p.front.roll_stiffness_n_m_per_rad + p.rear.roll_stiffness_n_m_per_rad;
+        let k = p.front.kc.roll_stiffness_n_m_per_rad + p.rear.kc.roll_stiffness_n_m_per_rad;
         let c = p.front.roll_damping_n_m_s_per_rad + p.rear.roll_damping_n_m_s_per_rad;
         let s = C64::new(0.0, 2.0 * std::f64::consts::PI * EVAL_HZ);
         let den = s * s * p.roll_inertia_kg_m2 + s * c + (k - ms_hs * G);

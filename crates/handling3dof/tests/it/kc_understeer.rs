@@ -23,8 +23,8 @@ fn roll_gradient(p: &VehicleParams) -> f64 {
 #[test]
 fn tyre_term_is_the_bicycle_formula() {
     let mut p = sedan();
-    p.front.roll_camber = 0.0;
-    p.rear.roll_camber = 0.0;
+    p.front.kc.roll_camber = 0.0;
+    p.rear.kc.roll_camber = 0.0;
     let (cf, cr) = (
         2.0 * p.front.cornering_stiffness_n_per_rad,
         2.0 * p.rear.cornering_stiffness_n_per_rad,
@@ -41,8 +41,8 @@ fn roll_steer_adds_minus_eps_f_minus_eps_r_times_roll_gradient() {
     // with roll steer measured out of the turn).
     let base = sedan();
     let mut p = base;
-    p.front.roll_steer = -0.1;
-    p.rear.roll_steer = 0.06;
+    p.front.kc.roll_steer = -0.1;
+    p.rear.kc.roll_steer = 0.06;
     let expected = -(-0.1 - 0.06) * roll_gradient(&base);
     assert_relative_eq!(k(&p) - k(&base), expected, max_relative = 1e-12);
     assert!(
@@ -56,12 +56,12 @@ fn lateral_compliance_steer_changes_the_axle_stiffness() {
     // Per wheel the steer is s F_wheel with F_wheel = m a_y b / (2 L) at the front: the front
     // slip needed grows by -s_f m b / (2 L) per unit a_y (Gillespie's compliance-steer term).
     let mut base = sedan();
-    base.front.roll_camber = 0.0;
-    base.rear.roll_camber = 0.0;
+    base.front.kc.roll_camber = 0.0;
+    base.rear.kc.roll_camber = 0.0;
     let mut p = base;
     let (sf, sr) = (-1.5e-6, 0.4e-6);
-    p.front.lateral_compliance_steer_rad_per_n = sf;
-    p.rear.lateral_compliance_steer_rad_per_n = sr;
+    p.front.kc.lateral_compliance_steer_rad_per_n = sf;
+    p.rear.kc.lateral_compliance_steer_rad_per_n = sr;
     let l = p.wheelbase_m();
     let wf = p.mass_kg * p.cg_to_rear_axle_m / l / 2.0;
     let wr = p.mass_kg * p.cg_to_front_axle_m / l / 2.0;
@@ -73,12 +73,12 @@ fn lateral_compliance_steer_changes_the_axle_stiffness() {
 fn aligning_torque_compliance_acts_through_the_pneumatic_trail() {
     // M_z = -t F_y, so d delta/d M_z adds -t d delta/d M_z to the lateral compliance steer.
     let mut base = sedan();
-    base.front.roll_camber = 0.0;
-    base.rear.roll_camber = 0.0;
+    base.front.kc.roll_camber = 0.0;
+    base.rear.kc.roll_camber = 0.0;
     let mut p = base;
-    p.front.aligning_compliance_steer_rad_per_n_m = 3e-5;
+    p.front.kc.aligning_compliance_steer_rad_per_n_m = 3e-5;
     let mut q = base;
-    q.front.lateral_compliance_steer_rad_per_n = -base.front.pneumatic_trail_m * 3e-5;
+    q.front.kc.lateral_compliance_steer_rad_per_n = -base.front.pneumatic_trail_m * 3e-5;
     assert_relative_eq!(k(&p), k(&q), max_relative = 1e-12);
     assert!(k(&p) > k(&base));
 }
@@ -88,11 +88,11 @@ fn roll_camber_adds_camber_thrust_term() {
     // Y_f = C_f alpha_f + C_gf Gamma_f phi: the slip needed drops by C_gf Gamma_f phi / C_f:
     // Delta K = -(C_gf Gamma_f / C_f - C_gr Gamma_r / C_r) dphi/da_y.
     let mut base = sedan();
-    base.front.roll_camber = 0.0;
-    base.rear.roll_camber = 0.0;
+    base.front.kc.roll_camber = 0.0;
+    base.rear.kc.roll_camber = 0.0;
     let mut p = base;
-    p.front.roll_camber = -0.8;
-    p.rear.roll_camber = -0.6;
+    p.front.kc.roll_camber = -0.8;
+    p.rear.kc.roll_camber = -0.6;
     let ratio = |a: &kandc_handling3dof::AxleParams| {
         a.camber_stiffness_n_per_rad / a.cornering_stiffness_n_per_rad
     };
@@ -109,9 +109,9 @@ fn compliance_vanishes_continuously_in_the_rigid_limit() {
     let rigid = {
         let mut p = sedan_with_kc().at_speed(v);
         for a in [&mut p.front, &mut p.rear] {
-            a.lateral_compliance_steer_rad_per_n = 0.0;
-            a.lateral_compliance_camber_rad_per_n = 0.0;
-            a.aligning_compliance_steer_rad_per_n_m = 0.0;
+            a.kc.lateral_compliance_steer_rad_per_n = 0.0;
+            a.kc.lateral_compliance_camber_rad_per_n = 0.0;
+            a.kc.aligning_compliance_steer_rad_per_n_m = 0.0;
         }
         p
     };
@@ -124,9 +124,9 @@ fn compliance_vanishes_continuously_in_the_rigid_limit() {
     let scaled = |e: f64| {
         let mut p = sedan_with_kc().at_speed(v);
         for a in [&mut p.front, &mut p.rear] {
-            a.lateral_compliance_steer_rad_per_n *= e;
-            a.lateral_compliance_camber_rad_per_n *= e;
-            a.aligning_compliance_steer_rad_per_n_m *= e;
+            a.kc.lateral_compliance_steer_rad_per_n *= e;
+            a.kc.lateral_compliance_camber_rad_per_n *= e;
+            a.kc.aligning_compliance_steer_rad_per_n_m *= e;
         }
         objectives(&p).unwrap().as_array()
     };

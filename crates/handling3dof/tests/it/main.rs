@@ -12,5 +12,4 @@ mod independent;
 mod kc_understeer;
 mod nonlinear;
 mod single_track;
-mod snapshots;
 mod time_domain;

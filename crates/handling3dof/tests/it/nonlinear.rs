@@ -76,7 +76,7 @@ fn toe_in_reduces_axle_slip_by_the_load_transfer_term() {
     // Outer wheel alpha + toe at Fz + dFz, inner alpha - toe at Fz - dFz: to first order the
     // axle slip drops by C'(Fz) dFz toe / C(Fz) (paper text before eq 66, Fig 20).
     let mut p = sedan();
-    p.front.roll_camber = 0.0;
+    p.front.kc.roll_camber = 0.0;
     let nt = example_sedan_tyres();
     let p = nt.tangent_params(&p);
     let ay = 0.02 * G;
@@ -96,7 +96,7 @@ fn toe_in_reduces_axle_slip_by_the_load_transfer_term() {
     let lt = &nt.load_transfer;
     let l = p.wheelbase_m();
     let phi = roll_gradient(&p) * ay;
-    let dfz = (p.front.roll_stiffness_n_m_per_rad * phi
+    let dfz = (p.front.kc.roll_stiffness_n_m_per_rad * phi
         + p.sprung_mass_kg * p.cg_to_rear_axle_m / l * lt.roll_centre_height_front_m * ay
         + lt.unsprung_mass_front_kg * lt.unsprung_cg_height_m * ay)
         / lt.track_front_m;

@@ -12,8 +12,8 @@ use crate::common::{direct_response, sedan};
 fn no_roll() -> VehicleParams {
     let mut p = sedan();
     p.sprung_height_above_roll_axis_m = 0.0;
-    p.front.roll_camber = 0.0;
-    p.rear.roll_camber = 0.0;
+    p.front.kc.roll_camber = 0.0;
+    p.rear.kc.roll_camber = 0.0;
     p
 }
 
@@ -144,13 +144,13 @@ fn very_stiff_roll_approaches_the_single_track_model() {
     // With h_s > 0 but K_phi -> infinity the roll vanishes: the yaw response converges to the
     // single-track one (continuity of the model in the roll stiffness).
     let mut p = sedan();
-    p.front.roll_camber = 0.0;
-    p.rear.roll_camber = 0.0;
+    p.front.kc.roll_camber = 0.0;
+    p.rear.kc.roll_camber = 0.0;
     let bike = Bicycle::of(&p);
     let mut last = f64::INFINITY;
     for k in [1e6, 1e8, 1e10] {
-        p.front.roll_stiffness_n_m_per_rad = k;
-        p.rear.roll_stiffness_n_m_per_rad = k;
+        p.front.kc.roll_stiffness_n_m_per_rad = k;
+        p.rear.kc.roll_stiffness_n_m_per_rad = k;
         p.front.roll_damping_n_m_s_per_rad = 0.05 * k.sqrt() * 10.0;
         let r = direct_response(&p, 0.5)[0];
         let h = bike.yaw_tf(Complex::new(0.0, std::f64::consts::PI));

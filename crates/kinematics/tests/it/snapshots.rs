@@ -1,6 +1,5 @@
 //! Curves of the reference car, locked after review.
 
-use kandc_kinematics::figures::{fig08_toe_rows, fig09_camber_rows};
 use kandc_kinematics::sweep::{sweep_parallel, travel_values};
 use kandc_kinematics::{Method, Suspension};
 use serde::Serialize;
@@ -61,53 +60,4 @@ fn sedan_rear_parallel_travel() {
     insta::with_settings!({ description => "sedan rear multi-link, left wheel, parallel travel -80..80 mm, general solver" }, {
         insta::assert_csv_snapshot!("sedan_rear_parallel", k_rows(&fixture::rear(), Method::General));
     });
-}
-
-#[derive(Serialize)]
-struct FigRow {
-    wheel: kandc_kinematics::figures::Wheel,
-    travel_mm: f64,
-    front_deg: f64,
-    rear_deg: f64,
-}
-
-fn fig(rows: Vec<kandc_kinematics::figures::AngleRow>) -> Vec<FigRow> {
-    rows.into_iter()
-        .map(|r| FigRow {
-            wheel: r.wheel,
-            travel_mm: dec(r.travel_mm, 3),
-            front_deg: dec(r.front_deg, 5),
-            rear_deg: dec(r.rear_deg, 5),
-        })
-        .collect()
-}
-
-#[test]
-fn fig08_toe_vs_wheel_travel() {
-    let rows = fig08_toe_rows(&fixture::front(), &fixture::rear(), 0.08, 0.005).unwrap();
-    insta::with_settings!({ description => "Fig. 8: toe (deg, toe-in +) of inner/outer wheels in opposite travel, front and rear" }, {
-        insta::assert_csv_snapshot!("fig08_toe", fig(rows));
-    });
-}
-
-#[test]
-fn fig09_camber_vs_wheel_travel() {
-    let rows = fig09_camber_rows(&fixture::front(), &fixture::rear(), 0.08, 0.005).unwrap();
-    insta::with_settings!({ description => "Fig. 9: camber (deg, top outboard +) of inner/outer wheels in opposite travel, front and rear" }, {
-        insta::assert_csv_snapshot!("fig09_camber", fig(rows));
-    });
-}
-
-#[test]
-fn fig08_inner_wheel_equals_the_left_model_at_its_travel() {
-    // Mirror symmetry: in opposite travel the right (inner) wheel at −a has the left wheel's
-    // toe at −a in parallel travel; the figure rows are built from the right wheel's own solve.
-    let rows = fig08_toe_rows(&fixture::front(), &fixture::rear(), 0.08, 0.02).unwrap();
-    let front = fixture::front();
-    for r in rows.iter().filter(|r| r.travel_mm < 0.0) {
-        let k = front
-            .at_travel(r.travel_mm * 1e-3, Method::General)
-            .unwrap();
-        assert!((k.toe_rad.to_degrees() - r.front_deg).abs() < 1e-9);
-    }
 }

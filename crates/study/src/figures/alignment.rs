@@ -20,7 +20,7 @@
 //! The same effects computed for the vehicle, as issue 5 asks: the axle sideslip angle
 //! (`alpha_f = delta - beta - a r / V`, `alpha_r = -beta + b r / V`, positive in a left
 //! turn) each axle needs in a steady turn, against the lateral acceleration (0 to the tyre
-//! limit in 0.025 g steps), from `kandc_handling3dof::figures::{fig20, fig21}`: the vehicle
+//! limit in 0.025 g steps), from the handling rows `fig20`, `fig21` of this module's data: the vehicle
 //! file's PAC2002 tyres with lateral load transfer ([`super::nonlinear_tyres`]) and the
 //! vehicle's own K&C at design (roll steer, roll camber, lateral-force and aligning-torque
 //! compliance steer and camber from the compliance crate's solver), so the curves bend
@@ -41,16 +41,14 @@
 //! and holding the other is the same as varying both axles alike.
 
 use kandc_handling3dof::VehicleParams;
-use kandc_handling3dof::figures as hf;
 use kandc_handling3dof::tyre::NonlinearTyres;
+use kandc_vehicle::KcModel;
+use kandc_vehicle::params::nonlinear_tyres;
 
-use super::bushing::resolved_vehicle;
-use super::comparison::nonlinear_tyres;
 use super::context::FigureContext;
 use super::error::FigureError;
+use super::handling_data as hf;
 use super::model::{Axis, Chart, Figure, Panel, Series};
-use crate::compliance_kc::chain_of;
-use crate::kc::KcModel;
 
 /// Static toe magnitudes of `fig20`, per wheel, deg, smallest first; each is drawn as toe-out
 /// and as toe-in, beside zero toe.
@@ -65,16 +63,15 @@ fn vehicle_model(
     ctx: &FigureContext,
     id: &str,
 ) -> Result<(VehicleParams, NonlinearTyres), FigureError> {
-    let resolved = resolved_vehicle(ctx, id)?;
     let analysis = |stage: &str| {
         let (id, stage) = (id.to_owned(), stage.to_owned());
-        move |e: crate::StudyError| FigureError::Analysis {
+        move |e: kandc_vehicle::Error| FigureError::Analysis {
             id,
             stage,
             source: Box::new(e),
         }
     };
-    let chain = chain_of(resolved).map_err(analysis("the K&C model and roll damping"))?;
+    let chain = ctx.chain();
     let kc = chain
         .model
         .coefficients(&chain.design_scales())

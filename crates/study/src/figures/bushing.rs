@@ -2,7 +2,7 @@
 //! 2021, Fig. 4).
 
 use kandc_bushing::{Direction, force_deflection_curve};
-use kandc_compliance::vehicle::{ResolvedBushing, ResolvedVehicle, parse_vehicle};
+use kandc_vehicle::ResolvedBushing;
 
 use super::context::FigureContext;
 use super::error::FigureError;
@@ -15,19 +15,6 @@ pub const FIG04_DEFLECTION_MAX_MM: f64 = 2.0;
 /// Largest angle drawn in `fig04`'s torsion and tilt panels, degrees (either way). Control-arm
 /// bushes twist about their axis by about ±10° over the wheel travel; tilts are smaller.
 pub const FIG04_ANGLE_MAX_DEG: f64 = 10.0;
-
-/// Parse and resolve the context's vehicle; an error names `id` (the figure or file that
-/// needed the vehicle) and wraps the vehicle crate's error, which names the field.
-pub fn resolved_vehicle(ctx: &FigureContext, id: &str) -> Result<ResolvedVehicle, FigureError> {
-    let vehicle_error = |e: kandc_compliance::vehicle::VehicleError| FigureError::Vehicle {
-        id: id.to_owned(),
-        source: Box::new(e),
-    };
-    parse_vehicle(&ctx.vehicle_toml)
-        .map_err(vehicle_error)?
-        .resolve()
-        .map_err(vehicle_error)
-}
 
 /// The legend name of a bushing: axle and name, e.g. `front lca_back`.
 fn bushing_label(b: &ResolvedBushing) -> String {
@@ -48,7 +35,7 @@ fn bushing_label(b: &ResolvedBushing) -> String {
 /// line through the origin whose slope is the bush's stiffness in that direction.
 pub fn fig04(ctx: &FigureContext) -> Result<Figure, FigureError> {
     const ID: &str = "fig04";
-    let vehicle = resolved_vehicle(ctx, ID)?;
+    let vehicle = ctx.resolved();
     let n = ctx.budget.curve_points;
     let max_m = FIG04_DEFLECTION_MAX_MM * 1e-3;
     let max_rad = FIG04_ANGLE_MAX_DEG.to_radians();

@@ -1,50 +1,22 @@
 //! Original vs optimised vehicle (paper Figs 34-41): frequency responses at the test speed
 //! and steady-state constant-radius cornering, each curve from the handling crate's row
-//! functions (`kandc_handling3dof::figures`) on the two vehicles' parameters.
+//! functions (the handling rows beside the figures) on the two vehicles' parameters.
 //!
 //! Figs 40-41 use the non-linear tyres (PAC2002 lateral characteristic of the vehicle file
 //! with lateral load transfer) so that the curves bend towards the limit as the paper's do.
 //! The file gives one unsprung mass for the whole car; it is split between the axles in
 //! proportion to the static axle loads, with its centre at the wheel-centre height.
 
-use kandc_compliance::vehicle::Vehicle;
 use kandc_handling3dof::VehicleParams;
-use kandc_handling3dof::figures as hf;
-use kandc_handling3dof::tyre::{LoadTransfer, MagicFormulaLateral, NonlinearTyres};
+use kandc_kinematics::VehicleKc;
+use kandc_vehicle::Vehicle;
+use kandc_vehicle::params::nonlinear_tyres;
 
 use super::context::FigureContext;
 use super::error::FigureError;
+use super::handling_data as hf;
 use super::model::{Axis, Chart, Figure, Panel, Series};
-use crate::kc::VehicleKc;
 use crate::study::StudyResult;
-
-/// The non-linear tyre option of a vehicle with the given roll-centre heights.
-#[must_use]
-pub fn nonlinear_tyres(v: &Vehicle, kc: &VehicleKc) -> NonlinearTyres {
-    let t = &v.tyres;
-    let b = &v.body;
-    let l = b.cg_to_front_axle_m + b.cg_to_rear_axle_m;
-    NonlinearTyres {
-        tyre: MagicFormulaLateral {
-            nominal_load_n: t.nominal_load_n,
-            pky1: t.pky1,
-            pky2: t.pky2,
-            pcy1: t.pcy1,
-            pdy1: t.pdy1,
-            pey1: t.pey1,
-            camber_stiffness_per_load_per_rad: t.camber_stiffness_per_load,
-        },
-        load_transfer: LoadTransfer {
-            track_front_m: v.front.track_m,
-            track_rear_m: v.rear.track_m,
-            roll_centre_height_front_m: kc.front.roll_centre_height_m,
-            roll_centre_height_rear_m: kc.rear.roll_centre_height_m,
-            unsprung_mass_front_kg: b.unsprung_mass_kg * b.cg_to_rear_axle_m / l,
-            unsprung_mass_rear_kg: b.unsprung_mass_kg * b.cg_to_front_axle_m / l,
-            unsprung_cg_height_m: t.loaded_radius_m,
-        },
-    }
-}
 
 fn analysis(id: &str, stage: &str) -> impl FnOnce(kandc_handling3dof::Error) -> FigureError {
     let (id, stage) = (id.to_owned(), stage.to_owned());
@@ -239,9 +211,8 @@ pub fn comparison_figures(r: &StudyResult, vehicle: &Vehicle) -> Result<Vec<Figu
 }
 
 fn from_ctx(ctx: &FigureContext, id: &str) -> Result<Figure, FigureError> {
-    let r = crate::study::figure_study(ctx, id)?;
-    let vehicle = super::resolved_vehicle(ctx, id)?.vehicle;
-    comparison_figures(&r, &vehicle)?
+    let r = ctx.study(id)?;
+    comparison_figures(r, &ctx.resolved().vehicle)?
         .into_iter()
         .find(|f| f.id == id)
         .ok_or_else(|| FigureError::UnknownFigure {

@@ -4,10 +4,9 @@
 //! `kandc_compliance::figure_data`'s tables (forces from -3000 to 3000 N in 250 N steps); this
 //! module only arranges them into panels with display units.
 
-use kandc_compliance::figure_data::{self, FigureTable};
-use kandc_compliance::vehicle::ResolvedVehicle;
+use kandc_vehicle::ResolvedVehicle;
 
-use super::bushing::resolved_vehicle;
+use super::compliance_data::{self as figure_data, FigureTable};
 use super::context::FigureContext;
 use super::error::FigureError;
 use super::model::{Axis, Chart, Figure, Panel, Series};
@@ -17,8 +16,7 @@ type TableFn = fn(&ResolvedVehicle) -> Result<FigureTable, kandc_compliance::Err
 
 /// The table of figure `id`, from the context's vehicle.
 fn table(ctx: &FigureContext, id: &str, build: TableFn) -> Result<FigureTable, FigureError> {
-    let vehicle = resolved_vehicle(ctx, id)?;
-    let table = build(&vehicle).map_err(|e| FigureError::Analysis {
+    let table = build(ctx.resolved()).map_err(|e| FigureError::Analysis {
         id: id.to_owned(),
         stage: format!("compliance load sweep of {id}"),
         source: Box::new(e),

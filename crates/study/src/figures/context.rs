@@ -1,51 +1,121 @@
-//! What a figure is built from: the vehicle file's text and the computing budgets.
+//! What a figure is built from: the vehicle (parsed and resolved once), its chain to the
+//! handling model, the computing budgets, and the study run that Figs 22-41 share.
 
-use std::borrow::Cow;
+use std::sync::OnceLock;
+
+use kandc_moea::Control;
+use kandc_vehicle::{Chain, ComplianceKc, ResolvedVehicle, chain_of, resolve_vehicle};
 
 use super::error::FigureError;
+use crate::study::{StudyResult, StudySettings, run_study};
 
 /// The reference vehicle file (`fixtures/vehicles/sedan.toml`), embedded.
 pub const REFERENCE_VEHICLE_TOML: &str = include_str!("../../../../fixtures/vehicles/sedan.toml");
 
 /// What figures are built from.
-#[derive(Debug, Clone)]
+///
+/// The vehicle file is parsed and resolved once, when the context is made; every figure reads
+/// the resolved vehicle and its chain from here. The study run (sensitivity, optimisation,
+/// chosen solution) behind Figs 22-41 and `fig_sensitivity` is computed the first time a
+/// figure asks for it, with the default settings of `kandc study`, and then shared by every
+/// figure of this context; [`FigureContext::with_study`] gives a context a run made elsewhere
+/// (`kandc study` with its own settings).
+#[derive(Debug)]
 pub struct FigureContext {
-    /// The vehicle file's text (TOML), parsed and resolved by each figure that needs it.
-    pub vehicle_toml: Cow<'static, str>,
-    /// How finely curves are sampled (and, later, how long optimisations run).
+    vehicle_toml: String,
+    chain: Chain<ComplianceKc>,
+    /// How finely curves are sampled.
     pub budget: Budget,
+    study: OnceLock<StudyResult>,
 }
 
 impl FigureContext {
+    /// A context for a vehicle file's text, with the default budget. Fails with
+    /// [`FigureError::Vehicle`] (the vehicle crate's error names the field) when the file is
+    /// refused, with [`FigureError::Analysis`] when its K&C model cannot be built.
+    pub fn new(vehicle_toml: &str) -> Result<Self, FigureError> {
+        let vehicle_error = |e: kandc_vehicle::Error| {
+            if e.is_bad_input() {
+                FigureError::Vehicle {
+                    id: "vehicle".to_owned(),
+                    source: Box::new(e),
+                }
+            } else {
+                FigureError::Analysis {
+                    id: "vehicle".to_owned(),
+                    stage: "the vehicle's K&C model".to_owned(),
+                    source: Box::new(e),
+                }
+            }
+        };
+        let resolved = resolve_vehicle(vehicle_toml).map_err(vehicle_error)?;
+        let chain = chain_of(resolved).map_err(vehicle_error)?;
+        Ok(Self {
+            vehicle_toml: vehicle_toml.to_owned(),
+            chain,
+            budget: Budget::default(),
+            study: OnceLock::new(),
+        })
+    }
+
     /// The embedded reference vehicle with the default budget: what `cargo xtask figures`
     /// and the committed `figures/` use.
+    pub fn reference() -> Result<Self, FigureError> {
+        Self::new(REFERENCE_VEHICLE_TOML)
+    }
+
+    /// This context with a study run already made (its figures then show that run).
     #[must_use]
-    pub fn reference() -> Self {
+    pub fn with_study(self, study: StudyResult) -> Self {
+        let cell = OnceLock::new();
+        // A fresh cell: setting it cannot fail.
+        let _ = cell.set(study);
         Self {
-            vehicle_toml: Cow::Borrowed(REFERENCE_VEHICLE_TOML),
-            budget: Budget::default(),
+            study: cell,
+            ..self
         }
     }
 
-    /// A vehicle file's text with the default budget.
+    /// The vehicle file's text, as given.
     #[must_use]
-    pub fn with_vehicle(vehicle_toml: String) -> Self {
-        Self {
-            vehicle_toml: Cow::Owned(vehicle_toml),
-            budget: Budget::default(),
+    pub fn vehicle_toml(&self) -> &str {
+        &self.vehicle_toml
+    }
+
+    /// The resolved vehicle.
+    #[must_use]
+    pub fn resolved(&self) -> &ResolvedVehicle {
+        &self.chain.resolved
+    }
+
+    /// The vehicle's chain: K&C model, roll damping, objective settings.
+    #[must_use]
+    pub fn chain(&self) -> &Chain<ComplianceKc> {
+        &self.chain
+    }
+
+    /// The study run of this context: the one given by [`FigureContext::with_study`], or else
+    /// `kandc study`'s default settings on this vehicle, computed on first use. `id` names the
+    /// figure that asked, for the error.
+    pub fn study(&self, id: &str) -> Result<&StudyResult, FigureError> {
+        if let Some(r) = self.study.get() {
+            return Ok(r);
         }
+        let r = run_study(&self.chain, &StudySettings::default(), &mut |_| {
+            Control::Continue
+        })
+        .map_err(|e| FigureError::Analysis {
+            id: id.to_owned(),
+            stage: "the bushing study".to_owned(),
+            source: Box::new(e),
+        })?;
+        // Another thread may have finished first with the same (deterministic) result.
+        Ok(self.study.get_or_init(|| r))
     }
 }
 
-impl Default for FigureContext {
-    fn default() -> Self {
-        Self::reference()
-    }
-}
-
-/// Computing budgets of the figures. `#[non_exhaustive]`: the figures of later analyses add
-/// their own fields (population, generations, seed) with defaults; build one with
-/// `Budget::default()` and set fields.
+/// Computing budgets of the figures. `#[non_exhaustive]`: build one with `Budget::default()`
+/// and set fields.
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub struct Budget {

@@ -1,12 +1,11 @@
 //! Figures of the kinematics layer: `fig08` (toe) and `fig09` (camber) vs wheel travel in
 //! opposite travel, inner and outer wheel, front and rear (Gao & Wu 2021, Figs 8 and 9).
 
-use kandc_compliance::vehicle::{Vehicle, parse_vehicle};
-use kandc_kinematics::figures::{AngleRow, Wheel, fig08_toe_rows, fig09_camber_rows};
 use kandc_kinematics::{KinematicsError, Suspension};
 
 use super::context::FigureContext;
 use super::error::FigureError;
+use super::kinematics_data::{AngleRow, Wheel, fig08_toe_rows, fig09_camber_rows};
 use super::model::{Axis, Chart, Figure, Panel, Series};
 
 /// Largest wheel travel drawn in `fig08` and `fig09`, mm: the inner wheel rebounds and the
@@ -17,10 +16,7 @@ pub const FIG08_TRAVEL_MAX_MM: f64 = 80.0;
 /// The rigid-linkage front (double wishbone) and rear (multi-link) suspensions of the
 /// context's vehicle, from its hardpoint tables.
 fn suspensions(ctx: &FigureContext, id: &str) -> Result<(Suspension, Suspension), FigureError> {
-    let vehicle: Vehicle = parse_vehicle(&ctx.vehicle_toml).map_err(|e| FigureError::Vehicle {
-        id: id.to_owned(),
-        source: Box::new(e),
-    })?;
+    let vehicle = &ctx.resolved().vehicle;
     let analysis = |stage: &str| {
         let stage = stage.to_owned();
         move |e: KinematicsError| FigureError::Analysis {
@@ -83,7 +79,7 @@ fn angle_figure(id: &str, title: &str, quantity: &str, rows: &[AngleRow]) -> Fig
 /// paper's Fig. 8 ("Variation diagram of toe angle with wheel travel"): the inner wheel of the
 /// turn rebounds (negative travel), the outer wheel bumps (positive travel), up to
 /// [`FIG08_TRAVEL_MAX_MM`], `ctx.budget.curve_points` samples per wheel. Rigid linkage
-/// (`kandc_kinematics::figures::fig08_toe_rows`: closed-form front, general solver rear),
+/// (the opposite-travel rows of this module's data: closed-form front, general solver rear),
 /// angles relative to the body.
 pub fn fig08(ctx: &FigureContext) -> Result<Figure, FigureError> {
     const ID: &str = "fig08";
@@ -109,7 +105,7 @@ pub fn fig08(ctx: &FigureContext) -> Result<Figure, FigureError> {
 
 /// `fig09`: camber angle to the body (deg, top outboard positive) vs wheel travel in opposite
 /// travel, as the paper's Fig. 9 ("Variation diagram of camber angle with wheel travel"); the
-/// same sweep as [`fig08`] (`kandc_kinematics::figures::fig09_camber_rows`).
+/// same sweep as [`fig08`] (the same rows module).
 pub fn fig09(ctx: &FigureContext) -> Result<Figure, FigureError> {
     const ID: &str = "fig09";
     let (front, rear) = suspensions(ctx, ID)?;

@@ -2,10 +2,10 @@
 //! Pareto projections (Figs 28-33) and the sensitivity heat map (Table 2 as a figure).
 //!
 //! Each `figNN_from` builds the figure from a [`StudyResult`]; the registered `figNN` builds
-//! it from a [`FigureContext`] with the study's default settings (those of `kandc study`:
-//! population 100 x 100 generations, seed 1), computed once per vehicle and process
-//! ([`crate::study::figure_study`]), so that the committed figures show the optimised vehicle
-//! of the README's Table 3. `kandc study` draws the same functions on its own result.
+//! it from the study run of a [`FigureContext`] ([`FigureContext::study`]: the study's
+//! default settings, those of `kandc study`: population 100 x 100 generations, seed 1,
+//! computed once per context), so that the committed figures show the optimised vehicle of
+//! the README's Table 3. `kandc study` draws the same functions on its own result.
 
 use super::context::FigureContext;
 use super::error::FigureError;
@@ -203,13 +203,13 @@ pub fn optimisation_figures(r: &StudyResult) -> Vec<Figure> {
 }
 
 fn from_ctx(ctx: &FigureContext, id: &str) -> Result<Figure, FigureError> {
-    let r = crate::study::figure_study(ctx, id)?;
+    let r = ctx.study(id)?;
     let figure = if let Some(&(_, t, k)) = ITERATION_FIGURES.iter().find(|f| f.0 == id) {
-        iteration_figure(id, t, &r, k)
+        iteration_figure(id, t, r, k)
     } else if let Some(&(_, t, ky, kx)) = PARETO_FIGURES.iter().find(|f| f.0 == id) {
-        pareto_figure(id, t, &r, ky, kx)
+        pareto_figure(id, t, r, ky, kx)
     } else {
-        sensitivity_figure(&r)
+        sensitivity_figure(r)
     };
     Ok(figure)
 }

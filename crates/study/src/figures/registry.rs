@@ -125,7 +125,7 @@ mod tests {
 
     #[test]
     fn unknown_id_lists_the_known_ones() {
-        let err = figure("fig99", &FigureContext::reference()).unwrap_err();
+        let err = figure("fig99", &FigureContext::reference().unwrap()).unwrap_err();
         assert!(err.to_string().contains("fig04"), "{err}");
     }
 }

@@ -9,11 +9,12 @@
 use kandc_handling3dof::example::example_sedan;
 use kandc_handling3dof::{Error, VehicleParams};
 use kandc_moea::Control;
-use kandc_study::kc::KcModel;
+use kandc_study::StudyError;
 use kandc_study::optimisation::{OptimisationSettings, optimise};
 use kandc_study::problem::{DEFAULT_MAX_COMPLIANCE_FACTOR, compliance_factors};
-use kandc_study::vehicle_chain;
-use kandc_study::{Chain, StudyError};
+use kandc_vehicle::Chain;
+use kandc_vehicle::KcModel;
+use kandc_vehicle::vehicle_chain;
 
 use crate::study_support::SEDAN;
 
@@ -28,9 +29,9 @@ fn factor_by_iteration(a: &kandc_handling3dof::AxleParams) -> f64 {
         a.cornering_stiffness_n_per_rad,
         a.camber_stiffness_n_per_rad,
     );
-    let s = a.lateral_compliance_steer_rad_per_n
-        - a.pneumatic_trail_m * a.aligning_compliance_steer_rad_per_n_m;
-    let g = a.lateral_compliance_camber_rad_per_n;
+    let s = a.kc.lateral_compliance_steer_rad_per_n
+        - a.pneumatic_trail_m * a.kc.aligning_compliance_steer_rad_per_n_m;
+    let g = a.kc.lateral_compliance_camber_rad_per_n;
     let alpha = 0.01;
     let mut fy = 0.0;
     for _ in 0..4000 {
@@ -41,19 +42,19 @@ fn factor_by_iteration(a: &kandc_handling3dof::AxleParams) -> f64 {
 
 /// Compliance factor from the raw fields, written out: `1 / (1 - C s - C_gamma g)`.
 fn factor_by_hand(a: &kandc_handling3dof::AxleParams) -> f64 {
-    let s = a.lateral_compliance_steer_rad_per_n
-        - a.pneumatic_trail_m * a.aligning_compliance_steer_rad_per_n_m;
+    let s = a.kc.lateral_compliance_steer_rad_per_n
+        - a.pneumatic_trail_m * a.kc.aligning_compliance_steer_rad_per_n_m;
     1.0 / (1.0
         - a.cornering_stiffness_n_per_rad * s
-        - a.camber_stiffness_n_per_rad * a.lateral_compliance_camber_rad_per_n)
+        - a.camber_stiffness_n_per_rad * a.kc.lateral_compliance_camber_rad_per_n)
 }
 
 fn with_compliance(steer: [f64; 2], camber: [f64; 2], aligning: [f64; 2]) -> VehicleParams {
     let mut p = example_sedan();
     for (i, axle) in [&mut p.front, &mut p.rear].into_iter().enumerate() {
-        axle.lateral_compliance_steer_rad_per_n = steer[i];
-        axle.lateral_compliance_camber_rad_per_n = camber[i];
-        axle.aligning_compliance_steer_rad_per_n_m = aligning[i];
+        axle.kc.lateral_compliance_steer_rad_per_n = steer[i];
+        axle.kc.lateral_compliance_camber_rad_per_n = camber[i];
+        axle.kc.aligning_compliance_steer_rad_per_n_m = aligning[i];
     }
     p
 }

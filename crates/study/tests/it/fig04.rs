@@ -2,9 +2,7 @@
 //! formulas written out by hand here, then locked by a snapshot.
 
 use approx::assert_relative_eq;
-use kandc_study::figures::{
-    FIG04_ANGLE_MAX_DEG, FIG04_DEFLECTION_MAX_MM, Figure, FigureContext, Panel, fig04,
-};
+use kandc_study::figures::{FIG04_ANGLE_MAX_DEG, FIG04_DEFLECTION_MAX_MM, Figure, Panel, fig04};
 use std::f64::consts::PI;
 
 /// The reference vehicle's front lower-arm front bush (`fixtures/vehicles/sedan.toml`,
@@ -35,7 +33,7 @@ fn slope(fig: &Figure, panel: usize, series: &str) -> f64 {
 
 #[test]
 fn slopes_equal_the_bush_formulas() {
-    let fig = fig04(&FigureContext::reference()).unwrap();
+    let fig = fig04(crate::reference_ctx()).unwrap();
     let rho: f64 = R2 / R1;
     let (a2, b2) = (R1 * R1, R2 * R2);
 
@@ -79,8 +77,8 @@ fn slopes_equal_the_bush_formulas() {
 
 #[test]
 fn panels_ranges_and_series() {
-    let ctx = FigureContext::reference();
-    let fig = fig04(&ctx).unwrap();
+    let ctx = crate::reference_ctx();
+    let fig = fig04(ctx).unwrap();
     assert_eq!(fig.panels.len(), 4);
     for (idx, panel) in fig.panels.iter().enumerate() {
         let Panel::Chart(chart) = panel else {
@@ -105,7 +103,7 @@ fn panels_ranges_and_series() {
 
 #[test]
 fn snapshot() {
-    let fig = fig04(&FigureContext::reference()).unwrap();
+    let fig = fig04(crate::reference_ctx()).unwrap();
     insta::with_settings!({ description => "fig04: reference vehicle bushes, 21 points, 5 significant figures" }, {
         insta::assert_snapshot!("fig04", kandc_study::figures::to_csv(&fig.rounded(5)));
     });

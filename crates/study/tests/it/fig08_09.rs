@@ -4,9 +4,7 @@
 
 use approx::assert_relative_eq;
 use kandc_kinematics::{DoubleWishbone, Method, Suspension};
-use kandc_study::figures::{
-    FIG08_TRAVEL_MAX_MM, Figure, FigureContext, Panel, Series, fig08, fig09, to_csv,
-};
+use kandc_study::figures::{FIG08_TRAVEL_MAX_MM, Figure, Panel, Series, fig08, fig09, to_csv};
 
 fn series<'a>(fig: &'a Figure, panel: usize, name: &str) -> &'a Series {
     let Panel::Chart(chart) = &fig.panels[panel] else {
@@ -19,7 +17,7 @@ fn series<'a>(fig: &'a Figure, panel: usize, name: &str) -> &'a Series {
         .unwrap_or_else(|| panic!("no series {name}"))
 }
 
-fn shape(fig: &Figure, ctx: &FigureContext) {
+fn shape(fig: &Figure, ctx: &kandc_study::figures::FigureContext) {
     assert_eq!(fig.panels.len(), 2);
     for panel in 0..2 {
         let inner = series(fig, panel, "inner");
@@ -48,8 +46,7 @@ fn shape(fig: &Figure, ctx: &FigureContext) {
 /// A second method for the front: the double wishbone's own solver at one travel (general
 /// Newton solver, not the sweep's closed form), left wheel = outer wheel in bump.
 fn front_at(travel_m: f64) -> (f64, f64) {
-    let v = kandc_compliance::vehicle::parse_vehicle(kandc_study::figures::REFERENCE_VEHICLE_TOML)
-        .unwrap();
+    let v = kandc_vehicle::parse_vehicle(kandc_study::figures::REFERENCE_VEHICLE_TOML).unwrap();
     let s = Suspension::double_wishbone(DoubleWishbone::new(&v.front.hardpoints).unwrap()).unwrap();
     let k = s.at_travel(travel_m, Method::General).unwrap();
     (k.toe_rad.to_degrees(), k.camber_rad.to_degrees())
@@ -57,9 +54,9 @@ fn front_at(travel_m: f64) -> (f64, f64) {
 
 #[test]
 fn fig08_toe() {
-    let ctx = FigureContext::reference();
-    let fig = fig08(&ctx).unwrap();
-    shape(&fig, &ctx);
+    let ctx = crate::reference_ctx();
+    let fig = fig08(ctx).unwrap();
+    shape(&fig, ctx);
     let outer = series(&fig, 0, "outer");
     let (toe, _) = front_at(FIG08_TRAVEL_MAX_MM * 1e-3);
     assert_relative_eq!(outer.points.last().unwrap().1, toe, epsilon = 1e-7);
@@ -70,9 +67,9 @@ fn fig08_toe() {
 
 #[test]
 fn fig09_camber() {
-    let ctx = FigureContext::reference();
-    let fig = fig09(&ctx).unwrap();
-    shape(&fig, &ctx);
+    let ctx = crate::reference_ctx();
+    let fig = fig09(ctx).unwrap();
+    shape(&fig, ctx);
     let outer = series(&fig, 0, "outer");
     let (_, camber) = front_at(FIG08_TRAVEL_MAX_MM * 1e-3);
     assert_relative_eq!(outer.points.last().unwrap().1, camber, epsilon = 1e-7);

@@ -4,12 +4,12 @@
 //! snapshots.
 
 use approx::assert_relative_eq;
-use kandc_compliance::coefficients::{LinearSolver, axle_model};
-use kandc_compliance::vehicle::Axle;
+use kandc_compliance::coefficients::LinearSolver;
 use kandc_study::figures::{
-    Figure, FigureContext, Panel, Series, fig11, fig12, fig14, fig15, fig16, fig17, fig18, fig19,
-    resolved_vehicle, to_csv,
+    Figure, Panel, Series, fig11, fig12, fig14, fig15, fig16, fig17, fig18, fig19, to_csv,
 };
+use kandc_vehicle::Axle;
+use kandc_vehicle::suspension::axle_model;
 
 fn chart_series(fig: &Figure, panel: usize) -> &[Series] {
     let Panel::Chart(chart) = &fig.panels[panel] else {
@@ -49,8 +49,8 @@ fn snapshot(fig: &Figure, what: &str) {
 }
 
 /// The axle's K&C coefficients at design (linear KKT solve).
-fn coefficients(axle: Axle) -> kandc_compliance::coefficients::AxleCoefficients {
-    let v = resolved_vehicle(&FigureContext::reference(), "test").unwrap();
+fn coefficients(axle: Axle) -> kandc_kinematics::AxleKc {
+    let v = crate::reference_ctx().resolved().clone();
     let m = axle_model(&v, axle).unwrap();
     m.coefficients(&m.unit_scales(), LinearSolver::Nalgebra)
         .unwrap()
@@ -106,7 +106,7 @@ fn check_bushings(fig: &Figure, count: usize) {
 
 #[test]
 fn fig11_front_bushing_fx() {
-    let fig = fig11(&FigureContext::reference()).unwrap();
+    let fig = fig11(crate::reference_ctx()).unwrap();
     check_bushings(&fig, 4);
     snapshot(
         &fig,
@@ -116,7 +116,7 @@ fn fig11_front_bushing_fx() {
 
 #[test]
 fn fig12_front_bushing_mx() {
-    let fig = fig12(&FigureContext::reference()).unwrap();
+    let fig = fig12(crate::reference_ctx()).unwrap();
     check_bushings(&fig, 4);
     snapshot(
         &fig,
@@ -126,7 +126,7 @@ fn fig12_front_bushing_mx() {
 
 #[test]
 fn fig14_rear_bushing_fx() {
-    let fig = fig14(&FigureContext::reference()).unwrap();
+    let fig = fig14(crate::reference_ctx()).unwrap();
     check_bushings(&fig, 4);
     snapshot(
         &fig,
@@ -136,7 +136,7 @@ fn fig14_rear_bushing_fx() {
 
 #[test]
 fn fig15_rear_bushing_mx() {
-    let fig = fig15(&FigureContext::reference()).unwrap();
+    let fig = fig15(crate::reference_ctx()).unwrap();
     check_bushings(&fig, 4);
     snapshot(
         &fig,
@@ -146,7 +146,7 @@ fn fig15_rear_bushing_mx() {
 
 #[test]
 fn fig16_front_lateral() {
-    let fig = fig16(&FigureContext::reference()).unwrap();
+    let fig = fig16(crate::reference_ctx()).unwrap();
     check_loads(&fig);
     check_lateral_slopes(&fig, Axle::Front);
     snapshot(&fig, "front toe and camber, lateral force -3000..3000 N");
@@ -154,7 +154,7 @@ fn fig16_front_lateral() {
 
 #[test]
 fn fig17_front_longitudinal() {
-    let fig = fig17(&FigureContext::reference()).unwrap();
+    let fig = fig17(crate::reference_ctx()).unwrap();
     check_loads(&fig);
     check_longitudinal_slopes(&fig, Axle::Front);
     snapshot(
@@ -165,7 +165,7 @@ fn fig17_front_longitudinal() {
 
 #[test]
 fn fig18_rear_lateral() {
-    let fig = fig18(&FigureContext::reference()).unwrap();
+    let fig = fig18(crate::reference_ctx()).unwrap();
     check_loads(&fig);
     check_lateral_slopes(&fig, Axle::Rear);
     snapshot(&fig, "rear toe and camber, lateral force -3000..3000 N");
@@ -173,7 +173,7 @@ fn fig18_rear_lateral() {
 
 #[test]
 fn fig19_rear_longitudinal() {
-    let fig = fig19(&FigureContext::reference()).unwrap();
+    let fig = fig19(crate::reference_ctx()).unwrap();
     check_loads(&fig);
     check_longitudinal_slopes(&fig, Axle::Rear);
     snapshot(

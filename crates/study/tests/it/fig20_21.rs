@@ -29,11 +29,11 @@
 //! Vehicle Dynamics*, 3rd ed., eq 4.E25) and its load derivative by hand.
 
 use approx::assert_relative_eq;
+use kandc_kinematics::VehicleKc;
 use kandc_study::figures::{
-    FIG20_TOE_DEG, FIG21_CAMBER_DEG, Figure, FigureContext, Panel, Series, fig20, fig21,
-    resolved_vehicle, to_csv,
+    FIG20_TOE_DEG, FIG21_CAMBER_DEG, Figure, Panel, Series, fig20, fig21, to_csv,
 };
-use kandc_study::{KcModel, VehicleKc, vehicle_chain};
+use kandc_vehicle::{KcModel, vehicle_chain};
 
 const G: f64 = 9.806_65;
 
@@ -114,9 +114,9 @@ impl HandAxle {
 /// Both axles of the reference vehicle, from the vehicle file, its K&C at design and the
 /// handling parameters the study derives from them.
 fn hand_axles() -> [HandAxle; 2] {
-    let ctx = FigureContext::reference();
-    let v = resolved_vehicle(&ctx, "test").unwrap().vehicle;
-    let chain = vehicle_chain(&ctx.vehicle_toml).unwrap();
+    let ctx = crate::reference_ctx();
+    let v = ctx.resolved().clone().vehicle;
+    let chain = vehicle_chain(ctx.vehicle_toml()).unwrap();
     let kc: VehicleKc = chain.model.coefficients(&chain.design_scales()).unwrap();
     let p = chain.params_of_kc(&kc).unwrap();
     assert!(
@@ -128,7 +128,7 @@ fn hand_axles() -> [HandAxle; 2] {
     let m = p.mass_kg;
     let ms = p.sprung_mass_kg;
     let hs = p.sprung_height_above_roll_axis_m;
-    let k_phi = p.front.roll_stiffness_n_m_per_rad + p.rear.roll_stiffness_n_m_per_rad;
+    let k_phi = p.front.kc.roll_stiffness_n_m_per_rad + p.rear.kc.roll_stiffness_n_m_per_rad;
     let roll = ms * hs / (k_phi - ms * G * hs);
     let t = &v.tyres;
     let fz0n = t.nominal_load_n;
@@ -155,13 +155,13 @@ fn hand_axles() -> [HandAxle; 2] {
             c: c_of(fz0),
             dc: dc_of(fz0),
             k: t.camber_stiffness_per_load,
-            s: ap.lateral_compliance_steer_rad_per_n
-                - ap.pneumatic_trail_m * ap.aligning_compliance_steer_rad_per_n_m,
-            g: ap.lateral_compliance_camber_rad_per_n,
-            eps: ap.roll_steer,
-            gam: ap.roll_camber,
+            s: ap.kc.lateral_compliance_steer_rad_per_n
+                - ap.pneumatic_trail_m * ap.kc.aligning_compliance_steer_rad_per_n_m,
+            g: ap.kc.lateral_compliance_camber_rad_per_n,
+            eps: ap.kc.roll_steer,
+            gam: ap.kc.roll_camber,
             m_axle: m * share,
-            dfz: (ap.roll_stiffness_n_m_per_rad * roll
+            dfz: (ap.kc.roll_stiffness_n_m_per_rad * roll
                 + ms * share * h_rc
                 + mu * share * t.loaded_radius_m)
                 / track,
@@ -174,8 +174,8 @@ fn hand_axles() -> [HandAxle; 2] {
 
 #[test]
 fn small_acceleration_slopes_match_the_hand_linearisation() {
-    let ctx = FigureContext::reference();
-    let (f20, f21) = (fig20(&ctx).unwrap(), fig21(&ctx).unwrap());
+    let ctx = crate::reference_ctx();
+    let (f20, f21) = (fig20(ctx).unwrap(), fig21(ctx).unwrap());
     for (panel, hand) in hand_axles().iter().enumerate() {
         // Zero alignment: the slope of the axle's sideslip angle.
         let zero = first(named(&f20, panel, "zero toe")).1 / 0.025;
@@ -231,10 +231,10 @@ fn small_acceleration_slopes_match_the_hand_linearisation() {
 
 #[test]
 fn curves_are_ordered_and_bend_towards_the_limit() {
-    let ctx = FigureContext::reference();
+    let ctx = crate::reference_ctx();
     for (fig, order) in [
         (
-            fig20(&ctx).unwrap(),
+            fig20(ctx).unwrap(),
             // Slip angle from largest to smallest: toe-out, zero, toe-in.
             [
                 "toe-out 0.5 deg per wheel",
@@ -245,7 +245,7 @@ fn curves_are_ordered_and_bend_towards_the_limit() {
             ],
         ),
         (
-            fig21(&ctx).unwrap(),
+            fig21(ctx).unwrap(),
             [
                 "camber +2 deg",
                 "camber +1 deg",
@@ -316,13 +316,13 @@ fn curves_are_ordered_and_bend_towards_the_limit() {
 
 #[test]
 fn snapshots() {
-    let ctx = FigureContext::reference();
+    let ctx = crate::reference_ctx();
     for (fig, what) in [
         (
-            fig20(&ctx).unwrap(),
+            fig20(ctx).unwrap(),
             "toe per wheel -0.5, -0.25, 0, 0.25, 0.5 deg",
         ),
-        (fig21(&ctx).unwrap(), "camber per wheel -2, -1, 0, 1, 2 deg"),
+        (fig21(ctx).unwrap(), "camber per wheel -2, -1, 0, 1, 2 deg"),
     ] {
         let description = format!(
             "{}: reference vehicle with its own K&C, PAC2002 tyres with load transfer, {what}, 5 significant figures",

@@ -12,3 +12,14 @@ mod study_figures;
 mod study_real;
 mod study_support;
 mod tyre_agreement;
+
+/// The reference vehicle's figure context, made once for the whole test binary, so that the
+/// study run behind Figs 22-41 is computed once and every test reads the same one.
+pub(crate) fn reference_ctx() -> &'static kandc_study::figures::FigureContext {
+    static CTX: std::sync::LazyLock<kandc_study::figures::FigureContext> =
+        std::sync::LazyLock::new(|| {
+            kandc_study::figures::FigureContext::reference()
+                .expect("the reference vehicle is valid")
+        });
+    &CTX
+}

@@ -1,13 +1,13 @@
 //! Every registered figure builds on the reference vehicle, renders byte-stably and has a
 //! snapshot test (a `snapshots/it__<module>__<id>.snap` file).
 
-use kandc_study::figures::{FigureContext, all_figures, figure_ids};
+use kandc_study::figures::{all_figures, figure_ids};
 use kandc_study::render::{figure_files, render_svg};
 
 #[test]
 fn every_figure_renders_byte_stably_and_has_a_snapshot() {
-    let ctx = FigureContext::reference();
-    let figures = all_figures(&ctx).unwrap();
+    let ctx = crate::reference_ctx();
+    let figures = all_figures(ctx).unwrap();
     assert_eq!(
         figures.iter().map(|f| f.id.as_str()).collect::<Vec<_>>(),
         figure_ids()
@@ -36,8 +36,7 @@ fn every_figure_renders_byte_stably_and_has_a_snapshot() {
 
 #[test]
 fn a_bad_vehicle_is_a_vehicle_error() {
-    let ctx = FigureContext::with_vehicle("this is not toml = = =".to_owned());
-    let err = all_figures(&ctx).unwrap_err();
+    let err = kandc_study::figures::FigureContext::new("this is not toml = = =").unwrap_err();
     assert!(
         matches!(err, kandc_study::figures::FigureError::Vehicle { .. }),
         "{err:?}"

@@ -8,14 +8,14 @@
 #![allow(clippy::needless_range_loop)]
 
 use approx::assert_relative_eq;
+use kandc_kinematics::{AxleKc, VehicleKc};
 use kandc_moea::{Control, Problem};
-use kandc_study::kc::{AxleKc, VehicleKc};
 use kandc_study::optimisation::{OptimisationSettings, optimise};
-use kandc_study::params::{
-    RollDamping, axle_roll_damping, handling_params_from_kc, sprung_cg_height_m,
-};
 use kandc_study::problem::{BushingProblem, DEFAULT_LOWER_BOUND, FAILED_VIOLATION};
 use kandc_study::sensitivity::{finite_difference_elasticities, sensitivity};
+use kandc_vehicle::params::{
+    RollDamping, axle_roll_damping, handling_params_from_kc, sprung_cg_height_m,
+};
 
 use crate::study_support::{FAIL_BELOW, index_of, resolved, series_chain};
 
@@ -31,6 +31,7 @@ fn handling_params_by_hand() {
             lateral_compliance_steer_rad_per_n: -1.0e-6,
             lateral_compliance_camber_rad_per_n: -2.0e-6,
             aligning_compliance_steer_rad_per_n_m: 5.0e-6,
+            ..AxleKc::default()
         },
         rear: AxleKc {
             roll_stiffness_n_m_per_rad: 20_000.0,
@@ -40,6 +41,7 @@ fn handling_params_by_hand() {
             lateral_compliance_steer_rad_per_n: 0.2e-6,
             lateral_compliance_camber_rad_per_n: -1.0e-6,
             aligning_compliance_steer_rad_per_n_m: 2.0e-6,
+            ..AxleKc::default()
         },
     };
     let damping = RollDamping {
@@ -87,12 +89,12 @@ fn handling_params_by_hand() {
     );
     assert_relative_eq!(p.front.pneumatic_trail_m, 0.030, epsilon = 1e-12);
     // The K&C terms pass through unchanged (this crate's conventions are the handling model's).
-    assert_eq!(p.front.roll_steer, -0.03);
-    assert_eq!(p.rear.roll_camber, -0.8);
-    assert_eq!(p.front.lateral_compliance_steer_rad_per_n, -1.0e-6);
-    assert_eq!(p.rear.lateral_compliance_camber_rad_per_n, -1.0e-6);
-    assert_eq!(p.front.aligning_compliance_steer_rad_per_n_m, 5.0e-6);
-    assert_eq!(p.rear.roll_stiffness_n_m_per_rad, 20_000.0);
+    assert_eq!(p.front.kc.roll_steer, -0.03);
+    assert_eq!(p.rear.kc.roll_camber, -0.8);
+    assert_eq!(p.front.kc.lateral_compliance_steer_rad_per_n, -1.0e-6);
+    assert_eq!(p.rear.kc.lateral_compliance_camber_rad_per_n, -1.0e-6);
+    assert_eq!(p.front.kc.aligning_compliance_steer_rad_per_n_m, 5.0e-6);
+    assert_eq!(p.rear.kc.roll_stiffness_n_m_per_rad, 20_000.0);
     assert_eq!(p.front.roll_damping_n_m_s_per_rad, 2500.0);
     assert!(!p.aligning_moment_in_yaw);
 }
@@ -112,7 +114,7 @@ fn front_damper_motion_ratio_matches_the_vehicle_file() {
     // The front damper shares its mounts with the spring, whose motion ratio the vehicle
     // file's comment derives as "about 0.53": C_phi = c MR^2 t^2 / 2.
     let r = resolved();
-    let d = kandc_study::params::roll_damping(&r).unwrap();
+    let d = kandc_vehicle::params::roll_damping(&r).unwrap();
     let c = 15_054.5;
     let t: f64 = 1.5083;
     let mr = (2.0 * d.front_n_m_s_per_rad / (c * t * t)).sqrt();

@@ -11,8 +11,8 @@
 // Reason: values passed through unchanged, or exact by construction, are compared exactly.
 #![allow(clippy::float_cmp)]
 
-use kandc_study::figures::{Figure, FigureContext, Panel, figure};
-use kandc_study::study::{figure_study, study_figure_ids};
+use kandc_study::figures::{Figure, Panel, figure};
+use kandc_study::study::study_figure_ids;
 
 fn chart_series<'a>(fig: &'a Figure, name: &str) -> &'a [(f64, f64)] {
     let Panel::Chart(c) = &fig.panels[0] else {
@@ -27,7 +27,7 @@ fn chart_series<'a>(fig: &'a Figure, name: &str) -> &'a [(f64, f64)] {
 
 #[test]
 fn population_best_is_monotone_and_the_front_is_non_dominated() {
-    let ctx = FigureContext::reference();
+    let ctx = crate::reference_ctx();
     for (id, maximise) in [
         ("fig22", false),
         ("fig23", false),
@@ -36,7 +36,7 @@ fn population_best_is_monotone_and_the_front_is_non_dominated() {
         ("fig26", false),
         ("fig27", false),
     ] {
-        let fig = figure(id, &ctx).unwrap();
+        let fig = figure(id, ctx).unwrap();
         let best = chart_series(&fig, "population best");
         // One point per generation of the default study settings.
         assert_eq!(best.len(), 100, "{id}");
@@ -49,7 +49,7 @@ fn population_best_is_monotone_and_the_front_is_non_dominated() {
             assert!(ok, "{id}: best got worse from {:?} to {:?}", w[0], w[1]);
         }
     }
-    let r = figure_study(&ctx, "test").unwrap();
+    let r = ctx.study("test").unwrap();
     let front = &r.optimisation.front;
     let sense = [1.0, 1.0, 1.0, -1.0, 1.0, 1.0];
     let dominates = |a: &[f64; 6], b: &[f64; 6]| {
@@ -63,7 +63,7 @@ fn population_best_is_monotone_and_the_front_is_non_dominated() {
         );
         assert!(p.x.iter().all(|&x| (1e-3..=2.5).contains(&x)), "{p:?}");
     }
-    let fig28 = figure("fig28", &ctx).unwrap();
+    let fig28 = figure("fig28", ctx).unwrap();
     let chosen = chart_series(&fig28, "chosen solution")[0];
     assert!(chart_series(&fig28, "Pareto solutions").contains(&chosen));
     // fig28 plots f1 (y) against f4 (x).
@@ -73,11 +73,11 @@ fn population_best_is_monotone_and_the_front_is_non_dominated() {
 
 #[test]
 fn comparison_curves_agree_with_table3() {
-    let ctx = FigureContext::reference();
-    let r = figure_study(&ctx, "test").unwrap();
+    let ctx = crate::reference_ctx();
+    let r = ctx.study("test").unwrap();
     let t = &r.optimisation.comparison.rows;
     let at_half_hz = |id: &str, series: &str| {
-        let fig = figure(id, &ctx).unwrap();
+        let fig = figure(id, ctx).unwrap();
         let p = chart_series(&fig, series)
             .iter()
             .find(|p| (p.0 - 0.5).abs() < 1e-9)
@@ -111,7 +111,7 @@ fn comparison_curves_agree_with_table3() {
         at_half_hz("fig35", "optimised vehicle").abs(),
         t[4].optimised
     ));
-    let heat = figure("fig_sensitivity", &ctx).unwrap();
+    let heat = figure("fig_sensitivity", ctx).unwrap();
     let Panel::Heatmap(h) = &heat.panels[0] else {
         panic!("not a heat map")
     };
@@ -152,9 +152,9 @@ fn snapshot_text(fig: &Figure) -> String {
 
 #[test]
 fn snapshots() {
-    let ctx = FigureContext::reference();
+    let ctx = crate::reference_ctx();
     for id in study_figure_ids() {
-        let fig = figure(&id, &ctx).unwrap();
+        let fig = figure(&id, ctx).unwrap();
         insta::with_settings!({
             description => format!("{id}: reference vehicle, default study settings (population 100 x 100 generations, seed 1), 5 significant figures"),
         }, {
@@ -166,9 +166,9 @@ fn snapshots() {
 #[test]
 fn the_report_holds_every_figure_and_both_tables() {
     use kandc_study::study::full_study_files;
-    let ctx = FigureContext::reference();
-    let r = figure_study(&ctx, "report").unwrap();
-    let files = full_study_files(&ctx, &r).unwrap();
+    let ctx = crate::reference_ctx();
+    let r = ctx.study("report").unwrap();
+    let files = full_study_files(ctx).unwrap();
     let report = &files
         .iter()
         .find(|f| f.name == "report.html")

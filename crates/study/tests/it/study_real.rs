@@ -7,26 +7,26 @@
 // Reason: f1...f6 are indexed as the paper numbers them, in two arrays at once.
 #![allow(clippy::needless_range_loop)]
 
-use kandc_compliance::coefficients::AxleCoefficients;
+use kandc_kinematics::{AxleKc, VehicleKc};
 use kandc_moea::Problem;
-use kandc_study::params::roll_damping;
 use kandc_study::problem::{
     BushingProblem, DEFAULT_LOWER_BOUND, DEFAULT_UPPER_BOUND, FAILED_VIOLATION,
 };
 use kandc_study::sensitivity::{finite_difference_elasticities, sensitivity};
-use kandc_study::{handling_params, handling_params_from, vehicle_chain};
+use kandc_vehicle::params::roll_damping;
+use kandc_vehicle::{chain_of, evaluate, vehicle_chain};
 
 use crate::study_support::{SEDAN, index_of, resolved};
 
-fn coefficients(sign: f64) -> AxleCoefficients {
-    AxleCoefficients {
-        roll_stiffness_nm_per_rad: 25_000.0,
+fn coefficients(sign: f64) -> AxleKc {
+    AxleKc {
+        roll_stiffness_n_m_per_rad: 25_000.0,
         roll_centre_height_m: 0.07,
-        roll_steer_rad_per_rad: sign * 0.04,
-        roll_camber_rad_per_rad: -0.72,
+        roll_steer: sign * 0.04,
+        roll_camber: -0.72,
         lateral_compliance_steer_rad_per_n: sign * 1.5e-6,
         lateral_compliance_camber_rad_per_n: -3.0e-6,
-        aligning_compliance_steer_rad_per_nm: 4.0e-6,
+        aligning_compliance_steer_rad_per_n_m: 4.0e-6,
         braking_compliance_toe_rad_per_n: 1.0e-7,
         driving_compliance_toe_rad_per_n: -1.0e-7,
         wheel_rate_n_per_m: 21_000.0,
@@ -35,20 +35,23 @@ fn coefficients(sign: f64) -> AxleCoefficients {
 
 #[test]
 fn compliance_coefficients_map_one_to_one() {
-    // Both crates define steer positive to the left, inclination top towards +y and roll
-    // right side down (their module docs), so every value passes unchanged; the longitudinal
-    // terms and the wheel rate are not inputs of the lateral/yaw/roll model.
+    // The compliance crate and the handling model share one K&C type, so every value passes
+    // unchanged; the longitudinal terms and the wheel rate are carried but not used by the
+    // lateral/yaw/roll model.
     let r = resolved();
     let (f, b) = (coefficients(-1.0), coefficients(1.0));
-    let p = handling_params_from(&r, &f, &b).unwrap();
-    assert_eq!(p.front.roll_stiffness_n_m_per_rad, 25_000.0);
-    assert_eq!(p.front.roll_steer, -0.04);
-    assert_eq!(p.rear.roll_steer, 0.04);
-    assert_eq!(p.front.roll_camber, -0.72);
-    assert_eq!(p.front.lateral_compliance_steer_rad_per_n, -1.5e-6);
-    assert_eq!(p.rear.lateral_compliance_steer_rad_per_n, 1.5e-6);
-    assert_eq!(p.front.lateral_compliance_camber_rad_per_n, -3.0e-6);
-    assert_eq!(p.rear.aligning_compliance_steer_rad_per_n_m, 4.0e-6);
+    let chain = chain_of(r.clone()).unwrap();
+    let p = chain
+        .params_of_kc(&VehicleKc { front: f, rear: b })
+        .unwrap();
+    assert_eq!(p.front.kc.roll_stiffness_n_m_per_rad, 25_000.0);
+    assert_eq!(p.front.kc.roll_steer, -0.04);
+    assert_eq!(p.rear.kc.roll_steer, 0.04);
+    assert_eq!(p.front.kc.roll_camber, -0.72);
+    assert_eq!(p.front.kc.lateral_compliance_steer_rad_per_n, -1.5e-6);
+    assert_eq!(p.rear.kc.lateral_compliance_steer_rad_per_n, 1.5e-6);
+    assert_eq!(p.front.kc.lateral_compliance_camber_rad_per_n, -3.0e-6);
+    assert_eq!(p.rear.kc.aligning_compliance_steer_rad_per_n_m, 4.0e-6);
     // Both roll centres at 0.07 m: h_s = 0.33 - 0.07 = 0.26 m.
     approx::assert_relative_eq!(p.sprung_height_above_roll_axis_m, 0.26, epsilon = 1e-12);
     let d = roll_damping(&r).unwrap();
@@ -57,19 +60,19 @@ fn compliance_coefficients_map_one_to_one() {
 
 #[test]
 fn the_vehicle_file_gives_valid_handling_parameters() {
-    let p = handling_params(SEDAN).unwrap();
+    let p = evaluate(SEDAN).unwrap().params;
     p.validate().unwrap();
     // The suspension's own roll stiffness: the file's comments aim at about 20.7 kN/m wheel
     // rate front (springs) + 15 kN m/rad bar, i.e. a few tens of kN m/rad per axle.
     assert!(
-        (10_000.0..150_000.0).contains(&p.front.roll_stiffness_n_m_per_rad),
+        (10_000.0..150_000.0).contains(&p.front.kc.roll_stiffness_n_m_per_rad),
         "{p:?}"
     );
     assert!(
-        (5_000.0..150_000.0).contains(&p.rear.roll_stiffness_n_m_per_rad),
+        (5_000.0..150_000.0).contains(&p.rear.kc.roll_stiffness_n_m_per_rad),
         "{p:?}"
     );
-    assert!(handling_params("not a vehicle").is_err());
+    assert!(evaluate("not a vehicle").is_err());
 }
 
 #[test]
@@ -102,8 +105,8 @@ fn f4_elasticities_are_above_the_peak_search_quantum() {
     // PEAK_SENSITIVITY_STEP = 1e-2 about 4e-6. Check every f4 elasticity against a directional
     // difference at twice that step, written out here, whose quantum is half as large again
     // and whose truncation error (O(h^2)) is below 1e-3 of the value.
-    use kandc_study::kc::KcModel;
     use kandc_study::sensitivity::PEAK_SENSITIVITY_STEP;
+    use kandc_vehicle::KcModel;
     let chain = vehicle_chain(SEDAN).unwrap();
     let table = sensitivity(&chain).unwrap();
     let (kc0, derivatives) = chain.model.coefficient_derivatives().unwrap();

@@ -6,10 +6,11 @@
 //! `d K / d ln s_j = K^2 b_j`.
 
 use kandc_bushing::Direction;
-use kandc_compliance::vehicle::{ResolvedVehicle, parse_vehicle};
-use kandc_study::kc::{AxleKc, KcModel, StiffnessId, VehicleKc};
-use kandc_study::params::RollDamping;
-use kandc_study::{Chain, StudyError};
+use kandc_kinematics::{AxleKc, VehicleKc};
+use kandc_vehicle::Chain;
+use kandc_vehicle::params::RollDamping;
+use kandc_vehicle::{KcModel, StiffnessId};
+use kandc_vehicle::{ResolvedVehicle, parse_vehicle};
 
 pub(crate) const SEDAN: &str = include_str!("../../../../fixtures/vehicles/sedan.toml");
 
@@ -33,6 +34,14 @@ const RIGID_REAR: [f64; 7] = [18_000.0, 0.11, 0.01, -0.8, 0.1e-6, -0.8e-6, 1.0e-
 /// Sum of the bushing terms of each coefficient (the roll entry: total roll compliance).
 const BUSH_FRONT: [f64; 7] = [3.0e-6, 0.01, -0.01, 0.05, -0.8e-6, -1.5e-6, 3.0e-6];
 const BUSH_REAR: [f64; 7] = [4.0e-6, -0.01, 0.015, 0.05, 0.6e-6, -1.0e-6, 2.0e-6];
+
+/// An axle whose first seven coefficients (those the handling model reads, in
+/// `AxleKc::NAMES` order) are `a`; the longitudinal compliance and the wheel rate are zero.
+fn axle_of(a: [f64; 7]) -> AxleKc {
+    let mut full = [0.0; AxleKc::LEN];
+    full[..7].copy_from_slice(&a);
+    AxleKc::from_array(full)
+}
 
 /// Below this scale the "solver" fails, as a real equilibrium may for a near-mechanism.
 pub(crate) const FAIL_BELOW: f64 = 0.01;
@@ -97,13 +106,13 @@ impl SeriesKc {
         let zero = AxleKc::default();
         if front {
             VehicleKc {
-                front: AxleKc::from_array(d),
+                front: axle_of(d),
                 rear: zero,
             }
         } else {
             VehicleKc {
                 front: zero,
-                rear: AxleKc::from_array(d),
+                rear: axle_of(d),
             }
         }
     }
@@ -118,13 +127,13 @@ impl KcModel for SeriesKc {
         self.values.clone()
     }
 
-    fn coefficients(&self, scales: &[f64]) -> Result<VehicleKc, StudyError> {
+    fn coefficients(&self, scales: &[f64]) -> Result<VehicleKc, kandc_vehicle::Error> {
         assert_eq!(scales.len(), self.ids.len());
         if let Some(s) = scales.iter().find(|&&s| s < FAIL_BELOW) {
-            return Err(StudyError::InvalidSetting {
-                name: "scale",
-                value: s.to_string(),
-                allowed: "the closed-form test model fails below 0.01".into(),
+            return Err(kandc_vehicle::Error::DegenerateObjective {
+                index: 1,
+                value: *s,
+                what: "the closed-form test model, which fails below a scale of 0.01",
             });
         }
         let mut f = RIGID_FRONT;
@@ -140,12 +149,12 @@ impl KcModel for SeriesKc {
         f[0] = 1.0 / f[0];
         r[0] = 1.0 / r[0];
         Ok(VehicleKc {
-            front: AxleKc::from_array(f),
-            rear: AxleKc::from_array(r),
+            front: axle_of(f),
+            rear: axle_of(r),
         })
     }
 
-    fn coefficient_derivatives(&self) -> Result<(VehicleKc, Vec<VehicleKc>), StudyError> {
+    fn coefficient_derivatives(&self) -> Result<(VehicleKc, Vec<VehicleKc>), kandc_vehicle::Error> {
         let design = self.coefficients(&vec![1.0; self.ids.len()])?;
         Ok((
             design,

@@ -1,22 +1,23 @@
 //! The PAC2002 lateral characteristic is written twice, by necessity of the layers: the vehicle
-//! file's resolver (`kandc_compliance::vehicle::ResolvedTyre`, which gives the linear handling
+//! file's resolver (`kandc_vehicle::ResolvedTyre`, which gives the linear handling
 //! model its cornering stiffness) and the non-linear tyre of steady-state cornering
 //! (`kandc_handling3dof::tyre::MagicFormulaLateral`, which must not depend on compliance). The
 //! study is the first layer that sees both, so it checks here that they agree, and both against
 //! a hand calculation of Pacejka (2012) eq. 4.E25.
 
 use approx::assert_relative_eq;
-use kandc_compliance::vehicle::{Axle, ResolvedTyre};
-use kandc_study::figures::{FigureContext, nonlinear_tyres};
-use kandc_study::{KcModel, VehicleKc, vehicle_chain};
+use kandc_kinematics::VehicleKc;
+use kandc_vehicle::params::nonlinear_tyres;
+use kandc_vehicle::{Axle, ResolvedTyre};
+use kandc_vehicle::{KcModel, vehicle_chain};
 
 use crate::study_support::resolved;
 
 #[test]
 fn resolver_and_nonlinear_tyre_give_the_same_cornering_stiffness() {
     let r = resolved();
-    let ctx = FigureContext::reference();
-    let chain = vehicle_chain(&ctx.vehicle_toml).unwrap();
+    let ctx = crate::reference_ctx();
+    let chain = vehicle_chain(ctx.vehicle_toml()).unwrap();
     let kc: VehicleKc = chain.model.coefficients(&chain.design_scales()).unwrap();
     let mf = nonlinear_tyres(&r.vehicle, &kc).tyre;
     let t = &r.vehicle.tyres;

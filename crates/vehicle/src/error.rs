@@ -1,0 +1,113 @@
+//! The crate's error type: a refused vehicle file, or a stage of the chain that failed.
+
+use crate::VehicleError;
+
+/// Everything that can go wrong between a vehicle file's text and its objectives.
+///
+/// [`Error::File`] is bad input (the file names the field); every other variant is a
+/// computation that failed on a valid file and carries the stage it failed in.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// The vehicle file could not be parsed, validated or resolved.
+    #[error("the vehicle file is not usable")]
+    File(#[from] VehicleError),
+    /// A suspension model could not be built or solved (e.g. an equilibrium that does not
+    /// converge, a singular system).
+    #[error("k&c coefficients failed ({stage})")]
+    Compliance {
+        /// What was being computed, e.g. `front axle coefficients`.
+        stage: String,
+        /// The compliance crate's error.
+        #[source]
+        source: kandc_compliance::Error,
+    },
+    /// The rigid kinematics needed for a derived value (a damper's motion ratio) failed.
+    #[error("kinematics failed ({stage})")]
+    Kinematics {
+        /// What was being computed.
+        stage: String,
+        /// The kinematics crate's error.
+        #[source]
+        source: kandc_kinematics::KinematicsError,
+    },
+    /// The handling model rejected the parameters the chain produced, or is unstable.
+    #[error("handling model failed ({stage})")]
+    Handling {
+        /// What was being evaluated.
+        stage: String,
+        /// The handling crate's error.
+        #[source]
+        source: kandc_handling3dof::Error,
+    },
+    /// Scale factors that do not match the vehicle's stiffnesses.
+    #[error("{given} scale factors given, the vehicle has {expected} bushing stiffnesses")]
+    ScaleCount {
+        /// Scale factors given.
+        given: usize,
+        /// Stiffnesses of the vehicle.
+        expected: usize,
+    },
+    /// A stiffness named by the user does not exist on the vehicle.
+    #[error("no bushing stiffness `{name}` on this vehicle (known: {known})")]
+    UnknownStiffness {
+        /// The name given, e.g. `lca_back.z`.
+        name: String,
+        /// The vehicle's stiffness names, comma-separated.
+        known: String,
+    },
+    /// An objective of the chain is not finite.
+    #[error("objective f{index} is not finite ({value:.6e}) for {what}")]
+    DegenerateObjective {
+        /// 1-based objective number.
+        index: usize,
+        /// Its value.
+        value: f64,
+        /// What was evaluated.
+        what: &'static str,
+    },
+}
+
+impl Error {
+    /// Wrap a handling-model error with what was being evaluated.
+    pub(crate) fn handling(stage: impl Into<String>, source: kandc_handling3dof::Error) -> Self {
+        Self::Handling {
+            stage: stage.into(),
+            source,
+        }
+    }
+
+    /// Wrap a compliance error with what was being computed.
+    pub(crate) fn compliance(
+        stage: impl Into<String>,
+    ) -> impl FnOnce(kandc_compliance::Error) -> Self {
+        let stage = stage.into();
+        move |source| Self::Compliance { stage, source }
+    }
+
+    /// Wrap a kinematics error with what was being computed.
+    pub(crate) fn kinematics(
+        stage: impl Into<String>,
+    ) -> impl FnOnce(kandc_kinematics::KinematicsError) -> Self {
+        let stage = stage.into();
+        move |source| Self::Kinematics { stage, source }
+    }
+
+    /// Whether the error is bad input (the file), as opposed to a failed computation.
+    #[must_use]
+    pub fn is_bad_input(&self) -> bool {
+        matches!(
+            self,
+            Self::File(_) | Self::ScaleCount { .. } | Self::UnknownStiffness { .. }
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn error_is_send_sync_static() {
+        fn check<T: Send + Sync + 'static>() {}
+        check::<super::Error>();
+    }
+}

@@ -1,0 +1,146 @@
+//! From text to a [`Vehicle`]: TOML syntax, then structure (serde, with the path of the
+//! offending key from `serde_path_to_error`), then [`Vehicle::validate`].
+
+use crate::{Vehicle, VehicleError};
+
+/// Parse a vehicle file and validate it.
+///
+/// Syntax errors become [`VehicleError::Syntax`] (with line and column), structural errors
+/// (a missing or unknown key, a wrong type, an unknown suspension kind) the variant that says
+/// so with the key's path, and everything [`Vehicle::validate`] checks its own variants.
+pub fn parse_vehicle(text: &str) -> Result<Vehicle, VehicleError> {
+    let vehicle = deserialize_vehicle(text)?;
+    vehicle.validate()?;
+    Ok(vehicle)
+}
+
+/// Syntax and structure only, without validation (for the tests of the validation).
+pub(crate) fn deserialize_vehicle(text: &str) -> Result<Vehicle, VehicleError> {
+    let deserializer = toml::Deserializer::parse(text).map_err(|e| syntax_error(text, &e))?;
+    serde_path_to_error::deserialize(deserializer).map_err(|e| {
+        let path = e.path().to_string();
+        structure_error(text, &path, e.inner())
+    })
+}
+
+fn syntax_error(text: &str, e: &toml::de::Error) -> VehicleError {
+    let (line, column) = e
+        .span()
+        .map_or((0, 0), |span| line_column(text, span.start));
+    VehicleError::Syntax {
+        message: e.message().trim().to_owned(),
+        line,
+        column,
+    }
+}
+
+/// 1-based line and column (in characters) of byte `offset` in `text`.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(text.len());
+    let before = text.get(..offset).unwrap_or(text);
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let column = before.get(line_start..).map_or(0, |s| s.chars().count()) + 1;
+    (line, column)
+}
+
+/// The text between the first pair of backticks of `s`, and what follows the closing one.
+fn backticked(s: &str) -> Option<(&str, &str)> {
+    let start = s.find('`')? + 1;
+    let len = s.get(start..)?.find('`')?;
+    Some((s.get(start..start + len)?, s.get(start + len + 1..)?))
+}
+
+/// `path.key`, or `path` alone when it already ends in `key` (or is the root `.`).
+fn join(path: &str, key: &str) -> String {
+    if path == "." || path.is_empty() {
+        key.to_owned()
+    } else if path == key || path.ends_with(&format!(".{key}")) {
+        path.to_owned()
+    } else {
+        format!("{path}.{key}")
+    }
+}
+
+/// Classify serde's messages, whose wording (`missing field`, `unknown field`, `unknown
+/// variant`) is part of serde's stable `de::Error` defaults.
+fn structure_error(text: &str, path: &str, e: &toml::de::Error) -> VehicleError {
+    let message = e.message().trim();
+    let expected_after = |rest: &str| rest.trim_start_matches([',', ' ']).to_owned();
+    if let Some(rest) = message.strip_prefix("missing field ")
+        && let Some((key, _)) = backticked(rest)
+    {
+        return VehicleError::MissingField {
+            path: join(path, key),
+        };
+    }
+    if let Some(rest) = message.strip_prefix("unknown field ")
+        && let Some((key, tail)) = backticked(rest)
+    {
+        return VehicleError::UnknownField {
+            path: join(path, key),
+            expected: expected_after(tail),
+        };
+    }
+    if let Some(rest) = message.strip_prefix("unknown variant ")
+        && let Some((value, tail)) = backticked(rest)
+    {
+        return VehicleError::UnknownVariant {
+            path: if path == "." {
+                String::new()
+            } else {
+                path.to_owned()
+            },
+            value: value.to_owned(),
+            expected: expected_after(tail),
+        };
+    }
+    let location = e
+        .span()
+        .map(|span| line_column(text, span.start))
+        .map_or(String::new(), |(l, c)| format!(" (line {l}, column {c})"));
+    VehicleError::InvalidValue {
+        path: if path == "." {
+            String::new()
+        } else {
+            path.to_owned()
+        },
+        message: format!("{message}{location}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_and_column_are_one_based() {
+        let text = "a = 1\nbb = 2\n";
+        assert_eq!(line_column(text, 0), (1, 1));
+        assert_eq!(line_column(text, 6), (2, 1));
+        assert_eq!(line_column(text, 9), (2, 4));
+        assert_eq!(line_column(text, 1000), (3, 1));
+    }
+
+    #[test]
+    fn join_does_not_repeat_the_key() {
+        assert_eq!(join(".", "name"), "name");
+        assert_eq!(
+            join("front.spring", "rate_n_per_m"),
+            "front.spring.rate_n_per_m"
+        );
+        assert_eq!(
+            join("front.spring.rate_n_per_m", "rate_n_per_m"),
+            "front.spring.rate_n_per_m"
+        );
+    }
+
+    #[test]
+    fn not_toml_is_a_syntax_error_with_its_line() {
+        let e = parse_vehicle("schema_version = 1\nname = \n").unwrap_err();
+        match e {
+            VehicleError::Syntax { line, .. } => assert_eq!(line, 2),
+            other => panic!("expected a syntax error, got {other:?}"),
+        }
+    }
+}

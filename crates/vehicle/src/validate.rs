@@ -1,0 +1,486 @@
+//! The checks of [`Vehicle::validate`]: every number finite and in range, points of one body
+//! apart, references resolved, names unique, a + b consistent.
+
+use std::collections::BTreeMap;
+
+use kandc_bushing::rubber::MIN_RELATIVE_WALL;
+use kandc_bushing::{LocalStiffness, RubberBush};
+use nalgebra::{Point3, Vector3};
+
+use crate::points::{
+    FRONT_ARB_MEMBERS, FRONT_GROUPS, chassis_keys, front_points, member_points, rear_point_names,
+};
+use crate::{AntiRollBar, Axle, BushingSpec, SCHEMA_VERSION, Vehicle, VehicleError};
+
+/// Points of one body or joint closer than this are refused as coincident. Unit: m.
+pub const MIN_POINT_SEPARATION_M: f64 = 1e-3;
+
+/// Tolerance of the consistency checks between lengths given twice (a + b vs the wheelbase,
+/// the track vs twice the wheel-centre y, the wheel-centre height vs the loaded radius). Unit: m.
+pub const LENGTH_TOLERANCE_M: f64 = 1e-3;
+
+type Result = std::result::Result<(), VehicleError>;
+
+fn finite(path: &str, value: f64) -> Result {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(VehicleError::NotFinite {
+            path: path.to_owned(),
+            value,
+        })
+    }
+}
+
+fn range(path: &str, value: f64, ok: bool, allowed: &str) -> Result {
+    finite(path, value)?;
+    if ok {
+        Ok(())
+    } else {
+        Err(VehicleError::OutOfRange {
+            path: path.to_owned(),
+            value,
+            allowed: allowed.to_owned(),
+        })
+    }
+}
+
+/// A length, mass, stiffness, modulus… : finite and greater than zero.
+pub(crate) fn positive(path: &str, value: f64) -> Result {
+    range(path, value, value > 0.0, "greater than zero")
+}
+
+fn non_negative(path: &str, value: f64) -> Result {
+    range(path, value, value >= 0.0, "zero or greater")
+}
+
+fn greater(path: &str, value: f64, other_path: &str, other_value: f64) -> Result {
+    if value > other_value {
+        Ok(())
+    } else {
+        Err(VehicleError::NotGreater {
+            path: path.to_owned(),
+            value,
+            other_path: other_path.to_owned(),
+            other_value,
+        })
+    }
+}
+
+fn point(path: &str, p: &Point3<f64>) -> Result {
+    (0..3).try_for_each(|i| finite(&format!("{path}[{i}]"), p[i]))
+}
+
+fn direction(path: &str, v: &Vector3<f64>) -> Result {
+    (0..3).try_for_each(|i| finite(&format!("{path}[{i}]"), v[i]))?;
+    let norm = v.norm();
+    if norm == 0.0 {
+        Err(VehicleError::ZeroVector {
+            path: path.to_owned(),
+            value: [v.x, v.y, v.z],
+        })
+    } else if norm.is_finite() && norm > f64::MIN_POSITIVE {
+        Ok(())
+    } else {
+        Err(VehicleError::OutOfRange {
+            path: path.to_owned(),
+            value: norm,
+            allowed: "a direction whose length is a normal, finite number".to_owned(),
+        })
+    }
+}
+
+/// Every pair of `points` at least [`MIN_POINT_SEPARATION_M`] apart.
+fn apart(points: &[(String, Point3<f64>)]) -> Result {
+    for (j, (path, p)) in points.iter().enumerate() {
+        for (other_path, q) in &points[..j] {
+            let distance_m = (p - q).norm();
+            if distance_m < MIN_POINT_SEPARATION_M {
+                return Err(VehicleError::CoincidentPoints {
+                    path: path.clone(),
+                    point: [p.x, p.y, p.z],
+                    other_path: other_path.clone(),
+                    distance_m,
+                    min_distance_m: MIN_POINT_SEPARATION_M,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+fn inconsistent(path: &str, value: impl std::fmt::Display, allowed: String) -> VehicleError {
+    VehicleError::Inconsistent {
+        path: path.to_owned(),
+        value: value.to_string(),
+        allowed,
+    }
+}
+
+fn reference(path: &str, value: &str, allowed: Vec<String>) -> Result {
+    if allowed.iter().any(|a| a == value) {
+        Ok(())
+    } else {
+        Err(VehicleError::UnknownReference {
+            path: path.to_owned(),
+            value: value.to_owned(),
+            allowed,
+        })
+    }
+}
+
+impl Vehicle {
+    /// Check every value of the vehicle; the first problem found is returned.
+    ///
+    /// Beyond the structure serde checks: numbers finite; lengths, masses, inertias,
+    /// stiffnesses, radii and moduli greater than zero; r2 > r1; points of one body or joint at
+    /// least [`MIN_POINT_SEPARATION_M`] apart; directions non-zero; every reference (bushing
+    /// `at`, spring, damper and anti-roll bar member) resolved; bushing names unique; each
+    /// bushing with exactly one of `rubber` or `stiffness`; the wheelbase (when given) equal to
+    /// a + b, each track equal to twice its wheel-centre y and the wheel centres at the loaded
+    /// radius, within [`LENGTH_TOLERANCE_M`]; and all derived values (see
+    /// [`Vehicle::resolve`]) finite.
+    pub fn validate(&self) -> Result {
+        self.check_fields()?;
+        self.derive().map(|_| ())
+    }
+
+    /// The field checks of [`Vehicle::validate`], without the derived values.
+    pub(crate) fn check_fields(&self) -> Result {
+        if self.schema_version != SCHEMA_VERSION {
+            return Err(inconsistent(
+                "schema_version",
+                self.schema_version,
+                format!("it must be {SCHEMA_VERSION}, the version this build reads"),
+            ));
+        }
+        if self.name.trim().is_empty() {
+            return Err(inconsistent(
+                "name",
+                "\"\"",
+                "it must not be empty".to_owned(),
+            ));
+        }
+        self.check_body()?;
+        positive("steering.ratio", self.steering.ratio)?;
+        positive("test.speed_kmh", self.test.speed_kmh)?;
+        positive("test.sweep_min_hz", self.test.sweep_min_hz)?;
+        positive("test.sweep_max_hz", self.test.sweep_max_hz)?;
+        greater(
+            "test.sweep_max_hz",
+            self.test.sweep_max_hz,
+            "test.sweep_min_hz",
+            self.test.sweep_min_hz,
+        )?;
+        self.check_tyres()?;
+        self.check_front()?;
+        self.check_rear()?;
+        self.check_bushings()
+    }
+
+    fn check_body(&self) -> Result {
+        let b = &self.body;
+        positive("body.sprung_mass_kg", b.sprung_mass_kg)?;
+        positive("body.unsprung_mass_kg", b.unsprung_mass_kg)?;
+        positive("body.cg_to_front_axle_m", b.cg_to_front_axle_m)?;
+        positive("body.cg_to_rear_axle_m", b.cg_to_rear_axle_m)?;
+        positive("body.cg_height_m", b.cg_height_m)?;
+        positive("body.yaw_inertia_kg_m2", b.yaw_inertia_kg_m2)?;
+        positive("body.roll_inertia_kg_m2", b.roll_inertia_kg_m2)?;
+        finite("body.roll_yaw_product_kg_m2", b.roll_yaw_product_kg_m2)?;
+        if let Some(wheelbase_m) = b.wheelbase_m {
+            positive("body.wheelbase_m", wheelbase_m)?;
+            let a_plus_b_m = b.cg_to_front_axle_m + b.cg_to_rear_axle_m;
+            if (wheelbase_m - a_plus_b_m).abs() > LENGTH_TOLERANCE_M {
+                return Err(VehicleError::WheelbaseMismatch {
+                    path: "body.wheelbase_m".into(),
+                    value: wheelbase_m,
+                    a_plus_b_m,
+                    tolerance_m: LENGTH_TOLERANCE_M,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn check_tyres(&self) -> Result {
+        let t = &self.tyres;
+        positive("tyres.nominal_load_n", t.nominal_load_n)?;
+        range(
+            "tyres.pky1",
+            t.pky1,
+            t.pky1 != 0.0,
+            "non-zero (PAC2002 gives it negative)",
+        )?;
+        positive("tyres.pky2", t.pky2)?;
+        positive("tyres.pcy1", t.pcy1)?;
+        positive("tyres.pdy1", t.pdy1)?;
+        range(
+            "tyres.pey1",
+            t.pey1,
+            t.pey1 <= 1.0,
+            "at most 1 (Pacejka 2012, section 4.3.2)",
+        )?;
+        non_negative(
+            "tyres.camber_stiffness_per_load",
+            t.camber_stiffness_per_load,
+        )?;
+        positive("tyres.pneumatic_trail_m", t.pneumatic_trail_m)?;
+        positive("tyres.unloaded_radius_m", t.unloaded_radius_m)?;
+        positive("tyres.loaded_radius_m", t.loaded_radius_m)?;
+        greater(
+            "tyres.unloaded_radius_m",
+            t.unloaded_radius_m,
+            "tyres.loaded_radius_m",
+            t.loaded_radius_m,
+        )?;
+        positive(
+            "tyres.vertical_stiffness_n_per_m",
+            t.vertical_stiffness_n_per_m,
+        )
+    }
+
+    /// Track vs wheel-centre y, wheel centre above the origin at the loaded radius.
+    fn check_wheel_centre(&self, axle: Axle, track_m: f64, wc: &Point3<f64>) -> Result {
+        let key = axle.key();
+        positive(&format!("{key}.track_m"), track_m)?;
+        let wc_path = format!("{key}.hardpoints.wheel_centre");
+        if (2.0 * wc.y - track_m).abs() > LENGTH_TOLERANCE_M {
+            return Err(inconsistent(
+                &format!("{key}.track_m"),
+                track_m,
+                format!(
+                    "it must be twice the wheel-centre y of `{wc_path}` ({}) within {LENGTH_TOLERANCE_M} m",
+                    2.0 * wc.y
+                ),
+            ));
+        }
+        if wc.x.abs() > LENGTH_TOLERANCE_M {
+            return Err(inconsistent(
+                &format!("{wc_path}[0]"),
+                wc.x,
+                format!(
+                    "it must be 0 within {LENGTH_TOLERANCE_M} m: the axle frame's origin is below the wheel centres"
+                ),
+            ));
+        }
+        let r = self.tyres.loaded_radius_m;
+        if (wc.z - r).abs() > LENGTH_TOLERANCE_M {
+            return Err(inconsistent(
+                &format!("{wc_path}[2]"),
+                wc.z,
+                format!(
+                    "it must be `tyres.loaded_radius_m` = {r} within {LENGTH_TOLERANCE_M} m: the axle frame's origin is on the ground"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn check_front(&self) -> Result {
+        let f = &self.front;
+        let hp = &f.hardpoints;
+        let named = front_points(hp);
+        for (key, p) in &named {
+            point(&format!("front.hardpoints.{key}"), p)?;
+        }
+        direction("front.hardpoints.spin_axis", &hp.spin_axis)?;
+        self.check_wheel_centre(Axle::Front, f.track_m, &hp.wheel_centre)?;
+        for group in FRONT_GROUPS {
+            let pts: Vec<_> = group
+                .iter()
+                .filter_map(|g| named.iter().find(|(k, _)| k == g))
+                .map(|(k, p)| (format!("front.hardpoints.{k}"), *p))
+                .collect();
+            apart(&pts)?;
+        }
+        positive("front.spring.rate_n_per_m", f.spring.rate_n_per_m)?;
+        non_negative("front.spring.preload_n", f.spring.preload_n)?;
+        non_negative(
+            "front.damper.coefficient_n_s_per_m",
+            f.damper.coefficient_n_s_per_m,
+        )?;
+        let allowed = FRONT_ARB_MEMBERS.iter().map(|s| (*s).to_owned()).collect();
+        check_arb("front", &f.anti_roll_bar, allowed)
+    }
+
+    fn check_rear(&self) -> Result {
+        let r = &self.rear;
+        point("rear.hardpoints.wheel_centre", &r.hardpoints.wheel_centre)?;
+        direction("rear.hardpoints.spin_axis", &r.hardpoints.spin_axis)?;
+        self.check_wheel_centre(Axle::Rear, r.track_m, &r.hardpoints.wheel_centre)?;
+        if r.members.is_empty() {
+            return Err(inconsistent(
+                "rear.members",
+                "{}",
+                "it must have at least one member".to_owned(),
+            ));
+        }
+        for (name, m) in &r.members {
+            let base = format!("rear.members.{name}");
+            let needed = chassis_keys(m.kind);
+            let pts = member_points(m);
+            for (key, p) in &pts {
+                point(&format!("{base}.{key}"), p)?;
+            }
+            for key in ["chassis", "chassis_front", "chassis_back"] {
+                let present = pts.iter().any(|(k, _)| *k == key);
+                if needed.contains(&key) && !present {
+                    return Err(VehicleError::MissingField {
+                        path: format!("{base}.{key}"),
+                    });
+                }
+                if !needed.contains(&key) && present {
+                    return Err(inconsistent(
+                        &format!("{base}.{key}"),
+                        pts.iter()
+                            .find(|(k, _)| *k == key)
+                            .map_or(String::new(), |(_, p)| {
+                                format!("[{}, {}, {}]", p.x, p.y, p.z)
+                            }),
+                        format!(
+                            "a member of kind {} has only {}",
+                            format!("{:?}", m.kind).to_lowercase(),
+                            needed.join(" and ")
+                        ),
+                    ));
+                }
+            }
+            apart(
+                &pts.iter()
+                    .map(|(k, p)| (format!("{base}.{k}"), *p))
+                    .collect::<Vec<_>>(),
+            )?;
+            let bushed = needed
+                .iter()
+                .all(|key| r.bushings.iter().any(|b| b.at == format!("{name}.{key}")));
+            if let Some(joint) = m.chassis_joint
+                && bushed
+            {
+                return Err(inconsistent(
+                    &format!("{base}.chassis_joint"),
+                    format!("{joint:?}").to_lowercase(),
+                    "it must be left out where bushings join every chassis point (they are the joint)"
+                        .to_owned(),
+                ));
+            }
+        }
+        let members: Vec<String> = r.members.keys().cloned().collect();
+        reference("rear.spring.member", &r.spring.member, members.clone())?;
+        point("rear.spring.chassis", &r.spring.chassis)?;
+        point("rear.spring.member_point", &r.spring.member_point)?;
+        apart(&[
+            ("rear.spring.chassis".into(), r.spring.chassis),
+            ("rear.spring.member_point".into(), r.spring.member_point),
+        ])?;
+        positive("rear.spring.rate_n_per_m", r.spring.rate_n_per_m)?;
+        non_negative("rear.spring.preload_n", r.spring.preload_n)?;
+        reference("rear.damper.member", &r.damper.member, members.clone())?;
+        point("rear.damper.chassis", &r.damper.chassis)?;
+        point("rear.damper.member_point", &r.damper.member_point)?;
+        apart(&[
+            ("rear.damper.chassis".into(), r.damper.chassis),
+            ("rear.damper.member_point".into(), r.damper.member_point),
+        ])?;
+        non_negative(
+            "rear.damper.coefficient_n_s_per_m",
+            r.damper.coefficient_n_s_per_m,
+        )?;
+        check_arb("rear", &r.anti_roll_bar, members)
+    }
+
+    fn check_bushings(&self) -> Result {
+        let mut first: BTreeMap<&str, String> = BTreeMap::new();
+        let front_names: Vec<String> = front_points(&self.front.hardpoints)
+            .iter()
+            .map(|(k, _)| (*k).to_owned())
+            .collect();
+        let rear_names = rear_point_names(&self.rear);
+        for (axle, list, allowed) in [
+            (Axle::Front, &self.front.bushings, &front_names),
+            (Axle::Rear, &self.rear.bushings, &rear_names),
+        ] {
+            for (i, b) in list.iter().enumerate() {
+                let base = format!("{axle}.bushings[{i}]");
+                if b.name.trim().is_empty() {
+                    return Err(inconsistent(
+                        &format!("{base}.name"),
+                        "\"\"",
+                        "it must not be empty".to_owned(),
+                    ));
+                }
+                if let Some(first_path) = first.get(b.name.as_str()) {
+                    return Err(VehicleError::DuplicateName {
+                        path: format!("{base}.name"),
+                        value: b.name.clone(),
+                        first_path: first_path.clone(),
+                    });
+                }
+                first.insert(&b.name, format!("{base}.name"));
+                reference(&format!("{base}.at"), &b.at, allowed.clone())?;
+                direction(&format!("{base}.axis"), &b.axis)?;
+                check_bushing_source(&base, b)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+fn check_arb(axle: &str, arb: &AntiRollBar, allowed: Vec<String>) -> Result {
+    reference(
+        &format!("{axle}.anti_roll_bar.attach_member"),
+        &arb.attach_member,
+        allowed,
+    )?;
+    point(
+        &format!("{axle}.anti_roll_bar.attach_point"),
+        &arb.attach_point,
+    )?;
+    non_negative(
+        &format!("{axle}.anti_roll_bar.rate_n_per_m"),
+        arb.rate_n_per_m,
+    )
+}
+
+fn check_bushing_source(base: &str, b: &BushingSpec) -> Result {
+    match (&b.rubber, &b.stiffness) {
+        (Some(rubber), None) => check_rubber(&format!("{base}.rubber"), rubber),
+        (None, Some(k)) => check_stiffness(&format!("{base}.stiffness"), k),
+        (Some(_), Some(_)) => Err(VehicleError::BushingStiffnessSource {
+            path: base.to_owned(),
+            found: "both",
+        }),
+        (None, None) => Err(VehicleError::BushingStiffnessSource {
+            path: base.to_owned(),
+            found: "neither",
+        }),
+    }
+}
+
+fn check_rubber(base: &str, r: &RubberBush) -> Result {
+    let inner = format!("{base}.inner_radius_m");
+    let outer = format!("{base}.outer_radius_m");
+    positive(&inner, r.inner_radius_m)?;
+    positive(&outer, r.outer_radius_m)?;
+    positive(&format!("{base}.length_m"), r.length_m)?;
+    positive(&format!("{base}.shear_modulus_pa"), r.shear_modulus_pa)?;
+    greater(&outer, r.outer_radius_m, &inner, r.inner_radius_m)?;
+    let min_outer = r.inner_radius_m * (1.0 + MIN_RELATIVE_WALL);
+    range(
+        &outer,
+        r.outer_radius_m,
+        r.outer_radius_m > min_outer,
+        &format!(
+            "greater than inner_radius_m * (1 + {MIN_RELATIVE_WALL}) = {min_outer}: a thinner wall is no real bush"
+        ),
+    )
+}
+
+fn check_stiffness(base: &str, k: &LocalStiffness) -> Result {
+    positive(&format!("{base}.x_n_per_m"), k.x_n_per_m)?;
+    positive(&format!("{base}.y_n_per_m"), k.y_n_per_m)?;
+    positive(&format!("{base}.z_n_per_m"), k.z_n_per_m)?;
+    positive(&format!("{base}.rx_nm_per_rad"), k.rx_nm_per_rad)?;
+    positive(&format!("{base}.ry_nm_per_rad"), k.ry_nm_per_rad)?;
+    positive(&format!("{base}.rz_nm_per_rad"), k.rz_nm_per_rad)
+}

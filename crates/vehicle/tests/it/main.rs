@@ -1,0 +1,7 @@
+//! Integration tests of kandc-vehicle (one binary): the vehicle file, and the compliance
+//! solver's checks on the reference vehicle's axles built from it.
+
+mod checks;
+mod common;
+mod derivatives;
+mod vehicle;
