@@ -1,7 +1,7 @@
 //! The layer rules of the workspace as data, and the check of a list of dependency edges
 //! against them (pure: `tidy` feeds it from `cargo metadata`; the tests feed it by hand).
 //!
-//! Rules (SPEC.md "Crates, in strict layer order", CONVENTIONS.md §3):
+//! Rules (the layer order of ARCHITECTURE.md):
 //! 1. a kandc crate depends only on kandc crates to its left in
 //!    bushing → kinematics → compliance → handling3dof → moea → study → cli
 //!    (normal, build and dev dependencies; a dev-dependency on a test helper crate whose name

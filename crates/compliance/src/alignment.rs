@@ -1,6 +1,7 @@
-//! Toe and camber of a wheel from its spin axis, with SPEC.md's signs.
+//! Toe and camber of a wheel from its spin axis.
 //!
-//! Toe positive toe-in; camber positive when the top of the wheel leans outboard. The left
+//! Toe positive toe-in; camber positive when the top of the wheel leans outboard (the same rule
+//! on both sides; docs/conventions.md in the repository has every sign). The left
 //! wheel's spin axis points +y (outboard); a right wheel is mirrored (y -> -y) first, so the
 //! same formulas apply. With `s` the left spin axis (unit):
 //! `toe = atan2(s_x, s_y)` (the front of the wheel turned inboard, towards -y, makes `s_x > 0`)

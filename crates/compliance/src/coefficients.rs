@@ -1,7 +1,7 @@
 //! Per-axle K&C coefficients, the wheel-centre compliance matrix, and the derivatives of the
 //! coefficients with respect to every bushing stiffness.
 //!
-//! K&C coefficients are derivatives at the design state (design note kc-coupling.md section 2):
+//! K&C coefficients are derivatives at the design state (K&C coupling in the repository's docs/):
 //! each is a linear function of the solution of the linearised equilibrium (the KKT system at
 //! the design state, spring and bushing preloads and the supports' multipliers included in its
 //! tangent) for a unit right-hand side: a unit force or moment at the contact patches, or a unit
@@ -15,7 +15,7 @@
 //! generalised coordinate, so `dc/dk_d = -sum over both sides (m_d . z)(m_d . x)`. This is
 //! exact; there is no geometric-stiffness term depending on `k`.
 //!
-//! # Sign conventions (vehicle axes ISO 8855, SPEC.md)
+//! # Sign conventions (vehicle axes ISO 8855; docs/conventions.md in the repository)
 //! - Road-wheel steer `delta` positive to the left (about +z): `delta = -toe` on the left wheel,
 //!   `+toe` on the right (toe positive toe-in). Inclination to the ground `gamma` positive with
 //!   the wheel top towards +y: `gamma = camber` on the left, `-camber` on the right (camber

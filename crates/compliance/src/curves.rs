@@ -4,7 +4,7 @@
 //!
 //! Each point is a full non-linear equilibrium (Newton from the neighbouring point of the
 //! sweep), the wheel centres held at design height by the rig's vertical supports. Loads are
-//! the ground's forces on the tyre (SPEC.md): a lateral force `Fy` and a braking force
+//! the ground's forces on the tyre, in vehicle axes: a lateral force `Fy` and a braking force
 //! (`Fx < 0`) at the contact patch, a driving force (`Fx > 0`) at the wheel centre (the drive
 //! torque is reacted by the drive shaft, not the knuckle), an aligning torque `Mz` about +z.
 //! In parallel loading both wheels get the same force in vehicle axes; in opposite loading the

@@ -30,7 +30,7 @@ pub enum Error {
     },
 
     /// The compliance is so large that the effective axle cornering stiffness is not positive:
-    /// `1 - C s - C_gamma g <= 0` (notes/kc-coupling.md section 3).
+    /// `1 - C s - C_gamma g <= 0` (see [`crate::AxleParams::effective`]).
     #[error(
         "{axle} axle: compliance leaves no effective cornering stiffness (1 - C s - C_gamma g = {denominator:.4})"
     )]

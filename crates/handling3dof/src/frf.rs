@@ -1,12 +1,12 @@
 //! Frequency response to steering-wheel angle: gains, continuous phases and delays
 //! (paper eqs 74-78), one row per frequency.
 //!
-//! Delay `tau = -phi / (2 pi f)` with `phi` the unwrapped phase in radians (SPEC.md's reading
-//! of eq 78): positive for a lagging response, and `tau -> ` the group delay `-d phi / d omega`
-//! as `f -> 0`. The paper's eq 78 writes the delay with a phase "theta +/- 180 degrees", which is
-//! only right for a sign-inverted signal; we measure every response with its own sign (ISO
-//! 8855), so the steady-state yaw-rate and lateral-acceleration gains are positive and no
-//! 180-degree shift is needed.
+//! Delay `tau = -phi / (2 pi f)` with `phi` the unwrapped phase in radians (our reading of
+//! eq 78; docs/objectives.md in the repository): positive for a lagging response, and
+//! `tau -> ` the group delay `-d phi / d omega` as `f -> 0`. The paper's eq 78 writes the delay
+//! with a phase "theta +/- 180 degrees", which is only right for a sign-inverted signal; we
+//! measure every response with its own sign (ISO 8855), so the steady-state yaw-rate and
+//! lateral-acceleration gains are positive and no 180-degree shift is needed.
 
 use serde::{Deserialize, Serialize};
 

@@ -8,7 +8,7 @@
 //! - transfer functions and frequency response of yaw rate, roll angle, sideslip and lateral
 //!   acceleration to steering-wheel angle: gain, unwrapped phase, delay (eqs 73-78), natural
 //!   frequencies and damping ratios from the eigenvalues ([`frf`], [`tf`]);
-//! - the six optimisation objectives f1...f6 (eq 79 as read by SPEC.md) and ISO 7401's
+//! - the six optimisation objectives f1...f6 (eq 79 read with Tables 2-3) and ISO 7401's
 //!   characteristic values ([`objectives`](mod@objectives));
 //! - a time-domain swept-sine steering simulation and its H1 frequency-response estimate, and
 //!   the ISO 7401 step-steer test ([`sim`], [`estimate`]);
@@ -27,7 +27,7 @@
 //!
 //! Where the paper's text is wrong or garbled we say what we do instead: the roll equation's
 //! gravity term is destabilising, `-(K_phi - m_s g h_s) phi` (eq 73; eq 72's sign is a slip,
-//! see [`model`]); the objectives follow SPEC.md, not eq 79's disagreeing definitions (see
+//! see [`model`]); the objectives follow Tables 2-3, not eq 79's disagreeing definitions (see
 //! [`objectives`](mod@objectives)); no "theta +/- 180 degrees" shift (eq 78), because every
 //! signal keeps its own sign (see [`frf`]).
 //!

@@ -13,8 +13,9 @@
 //! roll:     I_phi p' - I_xz r' - m_s h_s V (beta' + r)   = -(K_phi - m_s g h_s) phi - C_phi p
 //! ```
 //!
-//! with the axle forces (paper eqs 69-71 with eqs 66-68 linearised; notes/kc-coupling.md
-//! section 3)
+//! with the axle forces (paper eqs 69-71 with eqs 66-68 linearised: each wheel's force
+//! `(C alpha + C_gamma Gamma phi) / (1 - C s - C_gamma g)`, see [`crate::AxleParams::effective`]
+//! and the K&C-coupling page of the repository's docs/, section 3)
 //!
 //! ```text
 //! Y_f = C_f,eff (delta + eps_f phi - beta - a r / V) + C_gf,eff Gamma_f phi

@@ -1,4 +1,4 @@
-//! The six handling objectives f1...f6 (paper eq 79, with SPEC.md's reading) and ISO 7401's
+//! The six handling objectives f1...f6 (paper eq 79, read with its Tables 2-3) and ISO 7401's
 //! frequency-response characteristic values.
 //!
 //! # Definitions (all at the test speed, response to steering-wheel angle)
@@ -13,9 +13,10 @@
 //! | f6 | delay of lateral acceleration behind steering-wheel angle at 0.5 Hz, `tau_ay` | s | minimise |
 //!
 //! with `tau = -phi/(2 pi f)`, `phi` the unwrapped phase (rad). The paper's definitions
-//! disagree between eq 79, Tables 2-3 and its text (eq 79 writes f2 as a roll gain to steering,
-//! f3 as a lateral-acceleration gain, and f5/f6 as raw phase angles); we follow SPEC.md, which
-//! takes the quantities named in Tables 2-3 and plotted in Figs 34-39.
+//! disagree between eq 79, Tables 2-3 and its text (eq 79 writes f2 and f3 as the roll and
+//! sideslip gains to steering at 0.5 Hz, and f5/f6 as the delays of yaw rate and roll angle
+//! behind the steering); we take the quantities named in Tables 2-3 and plotted in Figs 22-27
+//! and 34-39 (docs/objectives.md in the repository compares the readings one by one).
 //!
 //! f3/f4: the gain is sampled on a grid over the band and the best sample refined by
 //! golden-section search to 1e-7 Hz. When the gain has no interior peak because it falls from

@@ -20,7 +20,8 @@ use crate::error::{Error, finite, non_negative, positive};
 pub const GRAVITY_M_PER_S2: f64 = 9.806_65;
 
 /// One axle's tyre and K&C data (both wheels alike; the coefficients are the average of the
-/// left and right wheel under in-phase cornering loads, notes/kc-coupling.md section 2).
+/// left and right wheel under in-phase cornering loads, which for a mirror-symmetric axle equals
+/// one wheel under its own load).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AxleParams {
     /// Cornering stiffness of **one** tyre, `dFy/dalpha` at zero slip and the static load.
@@ -86,8 +87,8 @@ impl AxleParams {
     }
 
     /// The compliance steer of one wheel per its own lateral force,
-    /// `s = d delta/d Fy - t d delta/d Mz` (rad/N; notes/kc-coupling.md section 3, with
-    /// `Mz = -t Fy`).
+    /// `s = d delta/d Fy - t d delta/d Mz` (rad/N): the steer per lateral force once the
+    /// aligning moment `Mz = -t Fy` that comes with it is counted.
     #[must_use]
     pub fn compliance_steer_rad_per_n(&self) -> f64 {
         self.lateral_compliance_steer_rad_per_n
@@ -105,7 +106,7 @@ impl AxleParams {
     ///
     /// One wheel's force `Fy = C (alpha + s Fy) + C_gamma (Gamma phi + g Fy)` solves to
     /// `Fy = (C alpha + C_gamma Gamma phi) / (1 - C s - C_gamma g)` (paper eqs 69-71 with the
-    /// toe and camber of eqs 67-68 linearised; notes/kc-coupling.md section 3).
+    /// toe and camber of eqs 67-68 linearised; the K&C-coupling page of the repository's docs/).
     pub fn effective(&self, axle: &'static str) -> Result<EffectiveAxle, Error> {
         let den = self.compliance_denominator();
         if !(den.is_finite() && den > 0.0) {

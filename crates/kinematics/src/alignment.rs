@@ -1,6 +1,6 @@
 //! Wheel alignment angles and the K outputs derived from a wheel's pose and its steering axis.
 //!
-//! # Sign conventions (SPEC.md; ISO 8855:2011 terms in brackets)
+//! # Sign conventions (ISO 8855:2011 terms in brackets; docs/conventions.md in the repository)
 //!
 //! - **Toe** (toe angle): positive **toe-in**, the front of the wheel turned towards the
 //!   vehicle's centre plane. Left and right wheels use the same sign rule, so a symmetric

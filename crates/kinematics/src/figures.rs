@@ -5,8 +5,8 @@
 //! inner wheel rebounds by `a` (the body rolls towards the outside). Each row gives one wheel's
 //! own travel: negative for the inner wheel, positive for the outer one, as in the paper's
 //! figures, whose text reads "during the wheel travel downward, the toe angle of the front
-//! suspension wheel (the inner wheel when turning) …". Angles relative to the body, signs as
-//! SPEC.md (toe-in positive, camber top-outboard positive).
+//! suspension wheel (the inner wheel when turning) …". Angles relative to the body, toe-in
+//! positive, camber top-outboard positive.
 
 use serde::Serialize;
 

@@ -15,15 +15,17 @@
 //! load). Toe and camber to the ground are the angles of the spin axes turned by the body roll,
 //! `s_ground = R_x(φ) s_body`.
 //!
-//! Per-axle coefficients (what the handling model uses, see `shared/notes/kc-coupling.md`):
+//! Per-axle coefficients (the kinematic part of what the handling model uses; how the K&C
+//! reach it is the K&C-coupling page of the repository's docs/):
 //!
 //! - **roll steer** `ε = dδ/dφ` (rad/rad), δ the axle's mean road-wheel steer angle, positive to
 //!   the left (about +z): `δ = (−toe_left + toe_right)/2` (toe-in on the left steers right).
 //!   Front ε < 0 (steering out of the turn) is roll understeer; rear ε > 0 too.
 //! - **roll camber** `Γ = dγ/dφ` (rad/rad), γ the axle's mean inclination of the wheels to the
 //!   ground, positive leaning towards +y (the direction of camber thrust):
-//!   `γ = (camber_ground_left − camber_ground_right)/2` with SPEC's camber signs. A wheel that
-//!   keeps its camber to the body has Γ = −1 (it leans with the body, to −y).
+//!   `γ = (camber_ground_left − camber_ground_right)/2` with camber positive top outboard on
+//!   both sides. A wheel that keeps its camber to the body has Γ = −1 (it leans with the body,
+//!   to −y).
 //!
 //! Both are computed analytically from the upright's twist per travel (the implicit-function
 //! derivative of the loop closure) and tested against finite differences of the sweep.

@@ -8,7 +8,7 @@
 //! ground, positive when the top of the wheel leans towards +y. Lateral forces are the
 //! ground's force on the tyre, positive along +y; the aligning moment `Mz` is about +z.
 //! Every coefficient is the average of the left and the right wheel of the axle under
-//! in-phase (cornering) loads (notes/kc-coupling.md section 2), so that a mirror-symmetric
+//! in-phase (cornering) loads, both lateral forces towards +y, so that a mirror-symmetric
 //! axle gives the same number from either side.
 //!
 //! The compliance crate states its own conventions (toe-in positive, camber top outboard,

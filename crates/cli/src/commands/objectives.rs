@@ -1,5 +1,6 @@
-//! `kandc objectives`: the six handling objectives f1...f6 (SPEC.md's reading of the paper's
-//! eq 79), with ISO 7401's frequency-response values, the understeer gradient and the modes.
+//! `kandc objectives`: the six handling objectives f1...f6 (the paper's eq 79 read with its
+//! Tables 2-3, `kandc_handling3dof::objectives`; docs/objectives.md in the repository), with
+//! ISO 7401's frequency-response values, the understeer gradient and the modes.
 //!
 //! JSON (default) shape, stable for other tools:
 //! `{"vehicle", "speed_kmh", "objectives": [{"id", "name", "value", "unit", "sense"}, ...],

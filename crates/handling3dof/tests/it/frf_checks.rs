@@ -184,7 +184,7 @@ fn objectives_equal_brute_force_evaluation() {
 
 #[test]
 fn yaw_rate_leads_lateral_acceleration() {
-    // SPEC.md: in a linear car yaw rate leads, so tau_ay - tau_r > 0 below the resonance.
+    // In a linear car yaw rate leads, so tau_ay - tau_r > 0 below the resonance.
     let rows = frequency_response(&sedan(), &[0.2, 0.5, 1.0]).unwrap();
     assert!(rows.iter().all(|r| r.lat_acc_lag_behind_yaw_rate_s > 0.0));
 }

@@ -1,7 +1,7 @@
 //! An independent implementation of the K&C-aware lateral/yaw/roll model and of the objectives
-//! f1...f6, written from the textbooks and SPEC.md without the crate's model code, and the
-//! crate's objectives checked against it (issue 5: "an independent implementation of the same
-//! equations agrees with f1...f6 within 1 % given the same coefficients"; we ask for 0.5 %).
+//! f1...f6, written from the textbooks and docs/objectives.md without the crate's model code,
+//! and the crate's objectives checked against it: given the same coefficients the two agree
+//! to rounding (1e-9 relative; f4 to 1e-6, the tolerance of the peak search).
 //!
 //! Of the crate, only the public parameter types (`VehicleParams`, `AxleParams`: names, units,
 //! signs; `at_speed`), the documented example parameters (`example::example_sedan`) and the
@@ -37,7 +37,7 @@
 //! acceleration of the roll-axis point below the CG (Segel's and Abe's output), not that of a
 //! body-fixed accelerometer (which would add `-h phi''` and `g phi`).
 //!
-//! # The tyre forces with K&C (Milliken RCVD ch. 5 and 18; Pacejka ch. 1; design note 3)
+//! # The tyre forces with K&C (Milliken RCVD ch. 5 and 18; Pacejka ch. 1; docs/, K&C coupling)
 //!
 //! Per wheel: slip angle `alpha = delta_w - beta - x r / V` with `x = a` (front) or `-b` (rear)
 //! and the wheel's steer `delta_w = delta + epsilon phi + s F_y` (road-wheel steer `delta` at
@@ -53,7 +53,7 @@
 //! compliance steer out of the turn (`s < 0` at the front) lowers the front's effective
 //! stiffness, `C_eff = C / (1 + C |s|)`.
 //!
-//! # The objectives (SPEC.md, "The objectives")
+//! # The objectives (docs/objectives.md)
 //!
 //! Input: steering-wheel angle, `delta = delta_sw / i_s`. At 0.5 Hz: f1 `|r / delta_sw|`;
 //! f2 `|phi / a_y|` in deg/g; f5 `|tau_ay - tau_r|`; f6 `tau_ay`; delays `tau = -phase / (2 pi
@@ -74,7 +74,7 @@ type C64 = Complex<f64>;
 
 /// Standard gravity (CGPM 1901), m/s^2.
 const G: f64 = 9.806_65;
-/// Frequency of f1, f2, f5, f6 (SPEC.md), Hz.
+/// Frequency of f1, f2, f5, f6 (the paper's typical steering frequency), Hz.
 const EVAL_HZ: f64 = 0.5;
 /// Upper edge of the yaw-rate peak search (the paper's sweep), Hz.
 const BAND_HZ: f64 = 3.0;
@@ -240,7 +240,7 @@ fn unwrapped_phase(h: impl Fn(f64) -> C64, freq_hz: f64) -> f64 {
     acc
 }
 
-/// Delay `tau = -phase / (2 pi f)` (SPEC.md), s.
+/// Delay `tau = -phase / (2 pi f)` with the phase unwrapped from 0 Hz (lag positive), s.
 fn delay(h: impl Fn(f64) -> C64, freq_hz: f64) -> f64 {
     -unwrapped_phase(h, freq_hz) / (2.0 * std::f64::consts::PI * freq_hz)
 }
@@ -286,7 +286,7 @@ fn yaw_peak(m: &Model) -> (f64, f64) {
     (gain(f), f)
 }
 
-/// f1...f6 of SPEC.md from the independent model.
+/// f1...f6 (as defined in the module doc) from the independent model.
 fn independent_objectives(p: &VehicleParams) -> [f64; 6] {
     let m = Model::new(p);
     let h = m.response(EVAL_HZ);
@@ -354,8 +354,8 @@ fn sedan_oversteering() -> VehicleParams {
 /// The reference vehicle with its own K&C: the values of
 /// `kandc_study::compliance_kc::handling_params` for `fixtures/vehicles/sedan.toml` (computed
 /// by the compliance crate at the design state, 100 km/h), copied here because handling3dof
-/// may not depend on compliance or study (SPEC.md's layer order). The check does not need them
-/// to stay current: both implementations are given the same coefficients.
+/// may not depend on compliance or study (the workspace's layer order). The check does not
+/// need them to stay current: both implementations are given the same coefficients.
 fn reference_vehicle_own_kc() -> VehicleParams {
     VehicleParams {
         mass_kg: 1662.0,
@@ -410,7 +410,8 @@ fn assert_agrees(name: &str, p: &VehicleParams) {
     let theirs = objectives(p).unwrap().as_array();
     for k in 0..6 {
         let e = rel(ours[k], theirs[k], FLOORS[k]);
-        // Issue 5 asks for 1 %; the two agree to rounding (f4 to the peak search's 1e-7 Hz).
+        // 1 % would be enough for an engineer; the two agree to rounding (f4 to the peak
+        // search's 1e-7 Hz).
         let tol = if k == 3 { 1e-6 } else { 1e-9 };
         assert!(
             e < tol,

@@ -17,7 +17,7 @@
 //!
 //! # What we plot
 //!
-//! The same effects computed for the vehicle, as issue 5 asks: the axle sideslip angle
+//! The same effects computed for the vehicle: the axle sideslip angle
 //! (`alpha_f = delta - beta - a r / V`, `alpha_r = -beta + b r / V`, positive in a left
 //! turn) each axle needs in a steady turn, against the lateral acceleration (0 to the tyre
 //! limit in 0.025 g steps), from `kandc_handling3dof::figures::{fig20, fig21}`: the vehicle

@@ -58,7 +58,7 @@ fn coefficients(axle: Axle) -> kandc_compliance::coefficients::AxleCoefficients 
 
 /// The lateral-force toe and camber slopes at 0 N (central difference over ±250 N, deg/N)
 /// equal the coefficients: left wheel toe = -steer, camber = inclination to the ground
-/// (SPEC.md, `kandc_compliance::coefficients` module docs).
+/// (steer positive left, inclination towards +y; `kandc_compliance::coefficients` module docs).
 fn check_lateral_slopes(fig: &Figure, axle: Axle) {
     let c = coefficients(axle);
     let toe = &chart_series(fig, 0)[0];

@@ -6,7 +6,7 @@
 //!
 //! One wheel with a linear tyre whose cornering stiffness `C(Fz)` and camber stiffness
 //! `k Fz` depend on its load, compliance steer `s` and camber `g` per its own lateral force,
-//! roll steer `eps` and roll camber `Gam` (SPEC.md signs, the handling crate's `AxleParams`):
+//! roll steer `eps` and roll camber `Gam` (the signs of the handling crate's `AxleParams`):
 //! `F = C (alpha + delta + eps phi + s F) + k Fz (gamma + Gam phi + g F)`, so
 //! `F = [C (alpha + delta + eps phi) + k Fz (gamma + Gam phi)] / D(Fz)` with
 //! `D = 1 - C s - k Fz g`. In a left turn the outer (right) wheel carries `Fz0 + dFz` and sees
