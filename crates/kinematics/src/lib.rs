@@ -34,6 +34,63 @@
 //!
 //! # Example
 //!
+//! A double wishbone from hardpoints, swept through ±80 mm of parallel wheel travel. The arms
+//! are equal (0.35 m in the front view), horizontal at design and pivot about lines along x,
+//! and the tie rod is parallel to them with the same length: a parallelogram, whose knuckle
+//! translates without turning. So the wheel keeps its toe and camber, and the wheel centre
+//! moves on a circle of the arms' length: at travel `z` it has come inboard by
+//! `L − √(L² − z²)`.
+//!
+//! ```
+//! use approx::assert_relative_eq;
+//! use kandc_kinematics::hardpoints::DoubleWishboneHardpoints;
+//! use kandc_kinematics::nalgebra::{Point3, Vector3};
+//! use kandc_kinematics::sweep::{sweep_parallel, travel_values};
+//! use kandc_kinematics::{DoubleWishbone, Method, Suspension};
+//!
+//! // Left side, axle frame (x forward, y left, z up; origin on the ground), m.
+//! let p = Point3::new;
+//! let hardpoints = DoubleWishboneHardpoints {
+//!     wheel_centre: p(0.0, 0.80, 0.30),
+//!     spin_axis: Vector3::y(),
+//!     uca_chassis_front: p(0.15, 0.35, 0.50),
+//!     uca_chassis_back: p(-0.15, 0.35, 0.50),
+//!     uca_outer: p(0.0, 0.70, 0.50),
+//!     lca_chassis_front: p(0.20, 0.35, 0.15),
+//!     lca_chassis_back: p(-0.20, 0.35, 0.15),
+//!     lca_outer: p(0.0, 0.70, 0.15),
+//!     tie_rod_inner: p(-0.15, 0.35, 0.30),
+//!     tie_rod_outer: p(-0.15, 0.70, 0.30),
+//!     spring_chassis: p(0.0, 0.55, 0.60),
+//!     spring_arm: p(0.0, 0.55, 0.15),
+//!     damper_chassis: p(0.0, 0.55, 0.60),
+//!     damper_arm: p(0.0, 0.55, 0.15),
+//! };
+//! let suspension = Suspension::double_wishbone(DoubleWishbone::new(&hardpoints)?)?;
+//! let travels = travel_values(-0.08, 0.08, 0.01)?; // m, positive in bump
+//! let sweep = sweep_parallel(&suspension, &travels, Method::ClosedForm)?;
+//! assert_eq!(sweep.len(), 17);
+//!
+//! let arm = 0.35_f64; // front-view arm length, m
+//! for k in &sweep {
+//!     let z = k.travel_m;
+//!     assert_relative_eq!(k.wheel_centre.z, 0.30 + z, epsilon = 1e-12);
+//!     let inboard = arm - (arm * arm - z * z).sqrt();
+//!     assert_relative_eq!(k.wheel_centre_dy_m, -inboard, epsilon = 1e-9);
+//!     assert_relative_eq!(k.toe_rad, 0.0, epsilon = 1e-9);
+//!     assert_relative_eq!(k.camber_rad, 0.0, epsilon = 1e-9);
+//!     // The spring's seat on the lower arm, 0.20 m outboard of the arm's pivot line, turns
+//!     // with the arm by asin(z / L); the chassis seat is 0.20 m outboard of that line and
+//!     // 0.45 m above it.
+//!     let (sin, cos) = (z / arm, (1.0 - (z / arm).powi(2)).sqrt());
+//!     let spring = (0.20 * cos - 0.20).hypot(0.20 * sin - 0.45);
+//!     assert_relative_eq!(k.spring_length_m.unwrap(), spring, epsilon = 1e-9);
+//! }
+//! # Ok::<(), kandc_kinematics::KinematicsError>(())
+//! ```
+//!
+//! Toe and camber are angles of the wheel's spin axis (not Euler angles):
+//!
 //! ```
 //! use approx::assert_relative_eq;
 //! use kandc_kinematics::nalgebra::{Rotation3, Vector3};
