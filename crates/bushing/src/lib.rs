@@ -49,13 +49,18 @@
 //! let long = 2.0 * std::f64::consts::PI * 0.9e6 * 0.060 / 2.5_f64.ln();
 //! assert!(k.axial_n_per_m < long && k.axial_n_per_m > 0.95 * long);
 //!
-//! // The bush along the arm's pivot line, as a 6-DOF element.
-//! let el = Bushing6::from_axis(LocalStiffness::from(k), &Vector3::new(0.4, -0.05, -0.005))?;
-//! let d = Vector3::new(0.0, 1e-3, 0.0); // 1 mm laterally
-//! let (force, _moment) = el.restoring_wrench(&d, &Vector3::zeros());
-//! let kg = el.global_stiffness();
-//! assert_relative_eq!(force.y, -kg[(1, 1)] * 1e-3, max_relative = 1e-12);
+//! // The bush along the arm's pivot line, as a 6-DOF element: axial stiffness along the
+//! // axis `a`, the same radial stiffness in every direction across it, so its translational
+//! // global stiffness is `K_ax a a^T + K_rad (I - a a^T)` (eq 44, `R^T K R`, by hand).
+//! let axis = Vector3::new(0.4, -0.05, -0.005);
+//! let el = Bushing6::from_axis(LocalStiffness::from(k), &axis)?;
 //! assert!(el.stiffness.get(Direction::Y) == k.radial_n_per_m);
+//! let a = axis.normalize();
+//! let d = Vector3::new(0.0, 1e-3, 0.0); // the arm moved 1 mm to the left
+//! let (force, _moment) = el.restoring_wrench(&d, &Vector3::zeros());
+//! let along = a.dot(&d) * a;
+//! let by_hand = -(k.axial_n_per_m * along + k.radial_n_per_m * (d - along));
+//! assert_relative_eq!(force, by_hand, max_relative = 1e-12);
 //! # Ok::<(), kandc_bushing::Error>(())
 //! ```
 //!
