@@ -3,17 +3,19 @@
 //!
 //! Rules (SPEC.md "Crates, in strict layer order", CONVENTIONS.md §3):
 //! 1. a kandc crate depends only on kandc crates to its left in
-//!    bushing → kinematics → compliance → handling3dof → moea → study → cli
+//!    bushing → tyre → kinematics → compliance → handling3dof → moea → study → cli
 //!    (normal, build and dev dependencies; a dev-dependency on a test helper crate whose name
 //!    contains `testkit` is allowed anywhere);
 //! 2. `moea` depends on none of the vehicle crates, `handling3dof` on neither `kinematics` nor
-//!    `compliance`, and `bushing` and `kinematics` not on each other;
+//!    `compliance`, `bushing` and `kinematics` not on each other, and `tyre` (a leaf, like
+//!    `bushing`) on no other kandc crate;
 //! 3. only `moea`, `study` and `cli` (and the tools `xtask`, `kandc-benches`) use `rayon`, and
 //!    `moea` uses no linear-algebra library (`nalgebra`, `faer`) in its normal dependencies.
 
 /// The layer order, left to right, by package name.
-pub(crate) const LAYERS: [&str; 7] = [
+pub(crate) const LAYERS: [&str; 8] = [
     "kandc-bushing",
+    "kandc-tyre",
     "kandc-kinematics",
     "kandc-compliance",
     "kandc-handling3dof",
@@ -23,7 +25,7 @@ pub(crate) const LAYERS: [&str; 7] = [
 ];
 
 /// Edges the layer order allows but the architecture forbids: (from, to, why).
-const FORBIDDEN: [(&str, &str, &str); 7] = [
+const FORBIDDEN: [(&str, &str, &str); 9] = [
     (
         "kandc-moea",
         "kandc-bushing",
@@ -59,6 +61,8 @@ const FORBIDDEN: [(&str, &str, &str); 7] = [
         "kandc-bushing",
         "bushing and kinematics are independent",
     ),
+    ("kandc-tyre", "kandc-bushing", "tyre is a leaf crate"),
+    ("kandc-moea", "kandc-tyre", "moea knows nothing of vehicles"),
 ];
 
 /// Packages that may use rayon (parallel evaluation lives at and above moea).
@@ -165,6 +169,8 @@ mod tests {
             edge("kandc-compliance", "kandc-kinematics", DepKind::Normal),
             edge("kandc-study", "kandc-moea", DepKind::Normal),
             edge("kandc-cli", "kandc-study", DepKind::Normal),
+            edge("kandc-cli", "kandc-tyre", DepKind::Normal),
+            edge("kandc-handling3dof", "kandc-tyre", DepKind::Normal),
             edge("kandc-bushing", "kandc-testkit", DepKind::Dev),
             edge("kandc-moea", "rayon", DepKind::Normal),
             edge("kandc-bushing", "nalgebra", DepKind::Normal),
@@ -193,11 +199,13 @@ mod tests {
             edge("kandc-moea", "kandc-compliance", DepKind::Normal),
             edge("kandc-handling3dof", "kandc-kinematics", DepKind::Dev),
             edge("kandc-kinematics", "kandc-bushing", DepKind::Normal),
+            edge("kandc-tyre", "kandc-bushing", DepKind::Dev),
         ]);
-        assert_eq!(v.len(), 3, "{v:?}");
+        assert_eq!(v.len(), 4, "{v:?}");
         assert!(v[0].contains("moea knows nothing of vehicles"));
         assert!(v[1].contains("handling3dof takes plain numbers"));
         assert!(v[2].contains("independent"));
+        assert!(v[3].contains("tyre is a leaf crate"));
     }
 
     #[test]

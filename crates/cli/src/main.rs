@@ -33,6 +33,8 @@ enum Command {
     Bushing(commands::bushing::Args),
     /// Wheel alignment and K outputs vs wheel travel.
     Kinematics(commands::kinematics::Args),
+    /// Forces and moments of a PAC2002 tyre property file (.tir) vs slip.
+    Tyre(commands::tyre::Args),
     /// Toe, camber and bushing loads vs a load at the left tyre.
     Compliance(commands::compliance::Args),
     /// The per-axle K&C coefficients the handling model uses.
@@ -63,6 +65,7 @@ fn main() -> ExitCode {
         Command::Vehicle(c) => commands::vehicle::run(c),
         Command::Bushing(a) => commands::bushing::run(&a),
         Command::Kinematics(a) => commands::kinematics::run(&a),
+        Command::Tyre(a) => commands::tyre::run(&a),
         Command::Compliance(a) => commands::compliance::run(&a),
         Command::Coefficients(a) => commands::coefficients::run(&a),
         Command::Frf(a) => commands::frf::run(&a),

@@ -13,4 +13,5 @@ pub(crate) mod steady;
 pub(crate) mod step;
 pub(crate) mod study;
 pub(crate) mod sweep;
+pub(crate) mod tyre;
 pub(crate) mod vehicle;

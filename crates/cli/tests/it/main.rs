@@ -9,6 +9,7 @@ mod bushing;
 mod handling;
 mod moea;
 mod study;
+mod tyre;
 mod vehicle;
 
 /// Runs the built `kandc` binary with `args` and returns its exit status and output.
