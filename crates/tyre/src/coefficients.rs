@@ -5,6 +5,9 @@
 //! All are dimensionless: slip angle and camber in rad, loads relative to the nominal load.
 //! The doc of each field is the key's meaning as TNO property files describe it.
 
+use std::collections::HashMap;
+use std::sync::LazyLock;
+
 macro_rules! coefficients {
     ($( $key:literal $field:ident = $default:literal : $doc:literal ),* $(,)?) => {
         /// The PAC2002 Magic Formula coefficients and scaling factors (dimensionless).
@@ -16,7 +19,8 @@ macro_rules! coefficients {
             )*
         }
 
-        #[allow(non_camel_case_types, dead_code)]
+        /// The index of each field in [`Coefficients::KEYS`].
+        #[allow(non_camel_case_types)]
         #[derive(Clone, Copy)]
         enum Slot { $( $field, )* }
 
@@ -24,13 +28,9 @@ macro_rules! coefficients {
             /// Every key the PAC2002 model reads, in the order of the fields, with its default.
             pub const KEYS: &'static [(&'static str, f64)] = &[ $( ($key, $default), )* ];
 
-            /// The index in [`Self::KEYS`] and the field of upper-case `key`, if the model
-            /// reads it.
-            pub(crate) fn slot(&mut self, key: &str) -> Option<(usize, &mut f64)> {
-                match key {
-                    $( $key => Some((Slot::$field as usize, &mut self.$field)), )*
-                    _ => None,
-                }
+            /// The coefficients from values in [`Self::KEYS`] order.
+            pub(crate) fn from_values(v: &[f64; Self::KEYS.len()]) -> Self {
+                Self { $( $field: v[Slot::$field as usize], )* }
             }
         }
 
@@ -41,6 +41,21 @@ macro_rules! coefficients {
             }
         }
     };
+}
+
+/// Key → index in [`Coefficients::KEYS`], built once (a string `match` over 150 keys costs a
+/// comparison per key for every line of a file).
+static INDEX: LazyLock<HashMap<&'static str, usize>> = LazyLock::new(|| {
+    Coefficients::KEYS
+        .iter()
+        .enumerate()
+        .map(|(i, (k, _))| (*k, i))
+        .collect()
+});
+
+/// The index in [`Coefficients::KEYS`] of upper-case `key`, if the model reads it.
+pub(crate) fn index_of(key: &str) -> Option<usize> {
+    INDEX.get(key).copied()
 }
 
 coefficients! {
@@ -191,13 +206,19 @@ mod tests {
     use super::*;
 
     #[test]
-    fn slots_are_the_positions_in_keys() {
-        let mut c = Coefficients::default();
-        for (i, &(key, default)) in Coefficients::KEYS.iter().enumerate() {
-            let (slot, v) = c.slot(key).unwrap();
-            assert_eq!(slot, i, "{key}");
-            assert_eq!(*v, default, "{key}");
+    fn indices_are_the_positions_in_keys_and_fields_follow_them() {
+        let mut values = [0.0; Coefficients::KEYS.len()];
+        for (i, &(key, _)) in Coefficients::KEYS.iter().enumerate() {
+            assert_eq!(index_of(key), Some(i), "{key}");
+            values[i] = i as f64;
         }
-        assert!(c.slot("VERTICAL_STIFFNESS").is_none());
+        assert!(index_of("VERTICAL_STIFFNESS").is_none());
+        let c = Coefficients::from_values(&values);
+        assert_eq!(
+            (c.lfzo, c.pcx1, c.ssz4),
+            (0.0, 27.0, (Coefficients::KEYS.len() - 1) as f64)
+        );
+        let d = Coefficients::default();
+        assert_eq!((d.lfzo, d.lmuy, d.pcx1), (1.0, 1.0, 0.0));
     }
 }

@@ -18,7 +18,7 @@
 //! # Equations
 //!
 //! Pacejka, *Tire and Vehicle Dynamics*, 3rd ed. (2012), §4.3.2, equations (4.E1)–(4.E78),
-//! with the PAC2002 coefficient set; every line of [`steady`](crate::Pac2002::evaluate)'s
+//! with the PAC2002 coefficient set; every line of the source of [`Pac2002::evaluate`]'s
 //! equations carries its number. The book prints the MF-Tyre 6.1 form; where PAC2002 differs
 //! (its camber terms with `λγx`, `λγy`, `λγz`: (4.E13), (4.E23)–(4.E29), (4.E40),
 //! (4.E42)–(4.E43), (4.E47); `pKy4 = 2` in (4.E25)) the code says "PAC2002 form". Not

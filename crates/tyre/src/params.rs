@@ -1,7 +1,7 @@
 //! A parsed `.tir` file: the PAC2002 parameter set, the keys it lacks and the keys the model
 //! does not read.
 
-use crate::coefficients::Coefficients;
+use crate::coefficients::{Coefficients, index_of};
 use crate::error::Error;
 use crate::tir::{Entry, TirTable, Value, lex};
 use crate::units::{Units, dimension_factor, units};
@@ -166,8 +166,11 @@ fn num(e: &Entry<'_>) -> Result<f64, Error> {
 pub fn parse_tir(text_in: &str) -> Result<TirFile, Error> {
     let lexed = lex(text_in)?;
     let u = units(&lexed.entries)?;
-    let mut c = Coefficients::default();
-    let mut seen = vec![0_usize; Coefficients::KEYS.len()];
+    let mut values = [0.0; Coefficients::KEYS.len()];
+    for (v, (_, default)) in values.iter_mut().zip(Coefficients::KEYS) {
+        *v = *default;
+    }
+    let mut seen = [0_usize; Coefficients::KEYS.len()];
     let mut s = Scalars {
         fnomin: None,
         radius: None,
@@ -179,12 +182,12 @@ pub fn parse_tir(text_in: &str) -> Result<TirFile, Error> {
     let mut other_lines: Vec<(&str, usize)> = Vec::new();
     for e in &lexed.entries {
         let key = &*e.key;
-        if let Some((slot, field)) = c.slot(key) {
+        if let Some(slot) = index_of(key) {
             if seen[slot] != 0 {
                 return Err(duplicate(e, seen[slot]));
             }
             seen[slot] = e.line;
-            *field = num(e)?;
+            values[slot] = num(e)?;
             continue;
         }
         if let Some(&(_, first)) = other_lines.iter().find(|(k, _)| *k == key) {
@@ -232,7 +235,7 @@ pub fn parse_tir(text_in: &str) -> Result<TirFile, Error> {
             "the reference speed of the rolling resistance",
         )?,
         limits,
-        coefficients: c,
+        coefficients: Coefficients::from_values(&values),
     };
     check_divisors(&tyre.coefficients, &seen)?;
     Ok(TirFile {

@@ -33,6 +33,11 @@ pub(crate) fn guard(x: f64) -> f64 {
     x + EPSILON.copysign(x)
 }
 
+/// `cos(arctan x) = 1/√(1 + x²)`, exactly, without the two transcendental calls.
+fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
 /// The Magic Formula's inner argument `C arctan{B x − E (B x − arctan B x)}`.
 fn mf_arg(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
@@ -286,26 +291,37 @@ impl Pac2002 {
         let fy0 = dy * mf_arg(by, cy, ey, ay).sin() + svy; // (4.E19)
 
         // Longitudinal force, combined slip (4.E50)-(4.E57); PAC2002 has no rBx3 in (4.E54).
-        let bxa = p.rbx1 * (p.rbx2 * kappa).atan().cos() * p.lxal; // (4.E54)
+        let bxa = p.rbx1 * cos_atan(p.rbx2 * kappa) * p.lxal; // (4.E54)
         let cxa = p.rcx1; // (4.E55)
         let exa = (p.rex1 + p.rex2 * dfz).min(1.0); // (4.E56), Exα ≤ 1
         let shxa = p.rhx1; // (4.E57)
         let alpha_s = alpha + shxa; // (4.E53)
-        let gxa0 = mf_arg(bxa, cxa, exa, shxa).cos(); // (4.E52)
-        let gxa = mf_arg(bxa, cxa, exa, alpha_s).cos() / gxa0; // (4.E51)
+        let gxa = if bxa == 0.0 {
+            1.0 // (4.E51)-(4.E52) with Bxα = 0: cos 0 / cos 0
+        } else {
+            let gxa0 = mf_arg(bxa, cxa, exa, shxa).cos(); // (4.E52)
+            mf_arg(bxa, cxa, exa, alpha_s).cos() / gxa0 // (4.E51)
+        };
         let fx = gxa * fx0; // (4.E50)
 
         // Lateral force, combined slip (4.E58)-(4.E67); PAC2002 has no rBy4 in (4.E62).
-        let byk = p.rby1 * (p.rby2 * (alpha - p.rby3)).atan().cos() * p.lyka; // (4.E62)
+        let byk = p.rby1 * cos_atan(p.rby2 * (alpha - p.rby3)) * p.lyka; // (4.E62)
         let cyk = p.rcy1; // (4.E63)
         let eyk = (p.rey1 + p.rey2 * dfz).min(1.0); // (4.E64), Eyκ ≤ 1
         let shyk = p.rhy1 + p.rhy2 * dfz; // (4.E65)
         let kappa_s = kappa + shyk; // (4.E61)
-        let gyk0 = mf_arg(byk, cyk, eyk, shyk).cos(); // (4.E60)
-        let gyk = mf_arg(byk, cyk, eyk, kappa_s).cos() / gyk0; // (4.E59)
-        let dvyk =
-            muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * (p.rvy4 * alpha).atan().cos(); // (4.E67)
-        let svyk = dvyk * (p.rvy5 * (p.rvy6 * kappa).atan()).sin() * p.lvyka; // (4.E66)
+        let gyk = if byk == 0.0 {
+            1.0 // (4.E59)-(4.E60) with Byκ = 0: cos 0 / cos 0
+        } else {
+            let gyk0 = mf_arg(byk, cyk, eyk, shyk).cos(); // (4.E60)
+            mf_arg(byk, cyk, eyk, kappa_s).cos() / gyk0 // (4.E59)
+        };
+        let dvyk = muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * cos_atan(p.rvy4 * alpha); // (4.E67)
+        let svyk = if dvyk == 0.0 {
+            0.0
+        } else {
+            dvyk * (p.rvy5 * (p.rvy6 * kappa).atan()).sin() * p.lvyka // (4.E66)
+        };
         let fy_prime = gyk * fy0; // (4.E74)
         let fy = fy_prime + svyk; // (4.E58)
 
@@ -326,9 +342,13 @@ impl Pac2002 {
             * (p.qdz1 + p.qdz2 * dfz)
             * (1.0 + p.qdz3 * gz + p.qdz4 * gz * gz)
             * p.ltr; // (4.E42)-(4.E43), PAC2002 form
-        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz)
-            * (1.0 + (p.qez4 + p.qez5 * gz) * (bt * ct * alpha_t).atan() / FRAC_PI_2))
-            .min(1.0); // (4.E44), Et ≤ 1
+        let qez45 = p.qez4 + p.qez5 * gz;
+        let et_sign = if qez45 == 0.0 {
+            1.0
+        } else {
+            1.0 + qez45 * (bt * ct * alpha_t).atan() / FRAC_PI_2
+        };
+        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz) * et_sign).min(1.0); // (4.E44), Et ≤ 1
         let br = p.qbz9 * p.lky / p.lmuy + p.qbz10 * by * cy; // (4.E45)
         let dr =
             fz * r0 * ((p.qdz6 + p.qdz7 * dfz) * p.lres + (p.qdz8 + p.qdz9 * dfz) * gz) * p.lmuy; // (4.E47), PAC2002 form; Cr = 1 (4.E46)
@@ -336,22 +356,30 @@ impl Pac2002 {
         let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
         let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
         let t = dt * mf_arg(bt, ct, et, alpha_teq).cos() * cos_a; // (4.E73)
-        let mzr = dr * (br * alpha_req).atan().cos() * cos_a; // (4.E75)
+        let mzr = dr * cos_atan(br * alpha_req) * cos_a; // (4.E75), Cr = 1
         let s = r0 * (p.ssz1 + p.ssz2 * fy / fz0p + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls; // (4.E76)
         let mz = -t * fy_prime + mzr + s * fx; // (4.E71)-(4.E72)
 
         // Overturning couple (4.E69), no pressure term.
         let fz_n = fz / fz0;
         let fy_n = fy / fz0;
+        // The trigonometric terms are skipped when their coefficient is zero (they are then 0).
+        let lateral_deflection = if p.qsx4 == 0.0 {
+            0.0
+        } else {
+            p.qsx4
+                * (p.qsx5 * (p.qsx6 * fz_n).powi(2).atan()).cos()
+                * (p.qsx7 * gamma + p.qsx8 * (p.qsx9 * fy_n).atan()).sin()
+        };
+        let camber_load = if p.qsx10 == 0.0 {
+            0.0
+        } else {
+            p.qsx10 * (p.qsx11 * fz_n).atan() * gamma
+        };
         let mx = r0
             * fz
             * p.lmx
-            * (p.qsx1 * p.lvmx - p.qsx2 * gamma
-                + p.qsx3 * fy_n
-                + p.qsx4
-                    * (p.qsx5 * (p.qsx6 * fz_n).powi(2).atan()).cos()
-                    * (p.qsx7 * gamma + p.qsx8 * (p.qsx9 * fy_n).atan()).sin()
-                + p.qsx10 * (p.qsx11 * fz_n).atan() * gamma);
+            * (p.qsx1 * p.lvmx - p.qsx2 * gamma + p.qsx3 * fy_n + lateral_deflection + camber_load);
 
         // Rolling resistance moment (4.E70), no pressure term; it resists forward rolling.
         let v = i.speed_m_per_s / self.measurement_speed_m_per_s;

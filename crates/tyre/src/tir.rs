@@ -1,5 +1,5 @@
 //! The TNO/MF-Tyre property-file text format (`.tir`), read into entries and tables with
-//! their line numbers; what the entries mean is [`crate::params`]'s business.
+//! their line numbers; what the entries mean is [`crate::parse_tir`]'s business.
 //!
 //! The format, as MF-Tyre, Adams/Tire, `CarSim` and Chrono write it:
 //!
@@ -98,10 +98,11 @@ pub(crate) struct Lexed<'a> {
 /// Split off the comment: the code part of `line`, and whether a quote is left open.
 fn strip_comment(line: &str) -> (&str, bool) {
     let mut quoted = false;
-    for (i, c) in line.char_indices() {
-        match c {
-            '\'' => quoted = !quoted,
-            '$' | '!' if !quoted => return (&line[..i], false),
+    // The delimiters are ASCII, so a byte index found here is a char boundary.
+    for (i, b) in line.bytes().enumerate() {
+        match b {
+            b'\'' => quoted = !quoted,
+            b'$' | b'!' if !quoted => return (&line[..i], false),
             _ => {}
         }
     }

@@ -15,6 +15,8 @@ fn close(got: f64, want: f64, rel: f64) {
     assert!((got - want).abs() <= rel * want.abs(), "{got} vs {want}");
 }
 
+// Reason: the coefficients are copied from the file digit for digit, as written there.
+#[allow(clippy::unreadable_literal)]
 #[test]
 fn lateral_force_at_two_degrees_matches_the_hand_computed_magic_formula() {
     let sedan = fixture("Sedan_Pac02Tire.tir");
