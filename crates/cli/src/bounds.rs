@@ -134,12 +134,13 @@ mod tests {
         for (bad, setting, value) in [
             ("0:1", "lower_bound", "0"),
             ("-0.5:1", "lower_bound", "-0.5"),
-            ("NaN:1", "lower_bound", "NaN"),
-            ("inf:1", "lower_bound", "inf"),
+            ("NaN:1", "lower_bound", "not a number"),
+            ("inf:1", "lower_bound", "infinity"),
+            ("-1e300:1", "lower_bound", "-1.000000e300"),
             ("2:1", "upper_bound", "1"),
             ("1:1", "upper_bound", "1"),
-            ("0.2:inf", "upper_bound", "inf"),
-            ("0.2:NaN", "upper_bound", "NaN"),
+            ("0.2:inf", "upper_bound", "infinity"),
+            ("0.2:NaN", "upper_bound", "not a number"),
         ] {
             let e = bad.parse::<Bounds>().unwrap_err();
             assert!(

@@ -1,6 +1,10 @@
-//! How a command fails: bad input (exit 2) or a failed computation (exit 1).
+//! How a command fails: bad input (exit 2), a failed computation (exit 1) or an interrupt
+//! (exit 130, the shell's code for Ctrl-C); and how a number is shown in a message.
 
 use std::process::ExitCode;
+
+/// Exit code of a run stopped by Ctrl-C (128 + SIGINT, as a shell reports it).
+pub(crate) const EXIT_INTERRUPTED: u8 = 130;
 
 /// Why a command failed, which decides its exit code.
 #[derive(Debug)]
@@ -9,6 +13,9 @@ pub(crate) enum Failure {
     BadInput(anyhow::Error),
     /// The computation failed on good input (e.g. no convergence). Exit code 1.
     Computation(anyhow::Error),
+    /// Ctrl-C stopped the run; whatever was finished has been written, marked as such.
+    /// The message says what. Exit code 130.
+    Interrupted(String),
 }
 
 impl Failure {
@@ -25,20 +32,54 @@ impl Failure {
     /// Bad input: `option`'s `value` is outside what the command accepts (`allowed`).
     pub(crate) fn out_of_range(option: &str, value: f64, allowed: &str) -> Self {
         Self::input(anyhow::anyhow!(
-            "{option} {value} is not allowed: expected {allowed}"
+            "{option} {} is not allowed: expected {allowed}",
+            show(value)
         ))
     }
 
     /// Print the message to standard error and return the exit code.
     pub(crate) fn report(self) -> ExitCode {
-        let (code, err) = match self {
-            Self::BadInput(e) => (2, e),
-            Self::Computation(e) => (1, e),
+        let (code, text) = match self {
+            Self::BadInput(e) => (2, format!("error: {e:#}")),
+            Self::Computation(e) => (1, format!("error: {e:#}")),
+            Self::Interrupted(what) => (EXIT_INTERRUPTED, format!("interrupted: {what}")),
         };
-        eprintln!("error: {err:#}");
+        eprintln!("{text}");
         ExitCode::from(code)
     }
 }
 
 /// The result of a command.
 pub(crate) type CmdResult = Result<(), Failure>;
+
+/// A number for a message: its shortest decimal form between 1e-4 and 1e6 in magnitude (and
+/// 0), `{:.6e}` beyond (never 300 digits), and words for what is not finite ("not a number",
+/// "infinity", "-infinity"), so that "NaN" never appears as a value.
+pub(crate) fn show(v: f64) -> String {
+    if v.is_nan() {
+        "not a number".to_owned()
+    } else if v.is_infinite() {
+        if v > 0.0 { "infinity" } else { "-infinity" }.to_owned()
+    } else if v == 0.0 || (1e-4..1e6).contains(&v.abs()) {
+        format!("{}", v + 0.0)
+    } else {
+        format!("{v:.6e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::show;
+
+    #[test]
+    fn numbers_in_messages_are_short_and_never_nan() {
+        assert_eq!(show(1.5), "1.5");
+        assert_eq!(show(-0.0), "0");
+        assert_eq!(show(1e300), "1.000000e300");
+        assert_eq!(show(-2.5e-7), "-2.500000e-7");
+        assert_eq!(show(f64::NAN), "not a number");
+        assert_eq!(show(f64::NEG_INFINITY), "-infinity");
+        assert_eq!(show(999_999.5), "999999.5");
+        assert_eq!(show(1e6), "1.000000e6");
+    }
+}

@@ -1,15 +1,20 @@
 //! The `kandc` command line: suspension kinematics and compliance, K&C-aware handling and
 //! bushing optimisation on a vehicle file (or the embedded reference vehicle).
 //!
-//! Exit codes: 0 success, 1 a computation failed (e.g. an equilibrium did not converge),
-//! 2 bad input (a bad vehicle file, a bad option value). Curves go to standard output as CSV
-//! unless `--out` names a file or folder; outputs are written whole or not at all.
+//! Exit codes: 0 success, 1 a computation failed (e.g. an equilibrium did not converge, or a
+//! number came out not finite), 2 bad input (a bad vehicle file, a bad option value), 130
+//! interrupted by Ctrl-C ([`interrupt`]). Curves go to standard output as CSV unless `--out`
+//! names a file or folder; outputs are written whole or not at all ([`output`]).
 
 mod bounds;
 mod commands;
 mod failure;
+mod finite;
+mod interrupt;
+mod limits;
 mod optimisation_args;
 mod output;
+mod range;
 mod vehicle_source;
 
 use std::process::ExitCode;
@@ -59,6 +64,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    interrupt::install();
     let result = match cli.command {
         Command::Vehicle(c) => commands::vehicle::run(c),
         Command::Bushing(a) => commands::bushing::run(&a),

@@ -73,6 +73,20 @@ pub struct Stall {
     pub tolerance: f64,
 }
 
+/// Largest population size [`Config::validate`] accepts. One generation's non-dominated sort
+/// costs O(M N^2) comparisons (Deb et al. 2002, section III-A): at N = 10 000 that is 10^8 per
+/// objective, about a tenth of a second, and the population's arrays stay in megabytes.
+pub const MAX_POPULATION_SIZE: usize = 10_000;
+
+/// Largest number of generations [`Config::validate`] accepts (the initial population counts).
+pub const MAX_GENERATIONS: usize = 100_000;
+
+/// Largest evaluation budget [`Config::validate`] accepts: the smaller of `max_generations`
+/// times the population and `max_evaluations`, whichever are set. Ten million evaluations of a
+/// 90 us objective are 15 minutes of one core; a kept history of them (30 variables, 2
+/// objectives) 2.5 GB.
+pub const MAX_EVALUATIONS: usize = 10_000_000;
+
 /// Settings of a run. `Config::default()` is NSGA-II (with iterative crowding truncation, see
 /// [`Truncation`]) with the operators of Deb et al. (2002) as used in the reference runs (SBX eta 15, p 0.9 per pair and 0.5 per variable; polynomial
 /// mutation eta 20, 1/n per variable), population 100, 250 generations, seed 0.
@@ -121,6 +135,17 @@ impl Default for Config {
     }
 }
 
+/// A count as the `f64` of [`Error::InvalidParameter`] (exact below 2^53, the counts checked).
+#[allow(clippy::cast_precision_loss)]
+fn count(n: usize) -> f64 {
+    n as f64
+}
+
+// The messages above spell the limits out; keep them in step.
+const _: () = assert!(
+    MAX_POPULATION_SIZE == 10_000 && MAX_GENERATIONS == 100_000 && MAX_EVALUATIONS == 10_000_000
+);
+
 fn probability(name: &'static str, v: f64) -> Result<(), Error> {
     if (0.0..=1.0).contains(&v) {
         Ok(())
@@ -154,6 +179,13 @@ impl Config {
                 min: 2,
             });
         }
+        if self.population_size > MAX_POPULATION_SIZE {
+            return Err(Error::InvalidParameter {
+                name: "population_size",
+                value: count(self.population_size),
+                expected: "at most 10000 (MAX_POPULATION_SIZE)",
+            });
+        }
         probability("crossover.probability", self.crossover.probability)?;
         probability(
             "crossover.per_variable_probability",
@@ -175,6 +207,32 @@ impl Config {
                 name: "termination.max_generations",
                 value: 0.0,
                 expected: "at least 1 (the initial population)",
+            });
+        }
+        if let Some(g) = t.max_generations
+            && g > MAX_GENERATIONS
+        {
+            return Err(Error::InvalidParameter {
+                name: "termination.max_generations",
+                value: count(g),
+                expected: "at most 100000 (MAX_GENERATIONS)",
+            });
+        }
+        let budget = [
+            t.max_generations
+                .map(|g| g.saturating_mul(self.population_size)),
+            t.max_evaluations,
+        ]
+        .into_iter()
+        .flatten()
+        .min();
+        if let Some(b) = budget
+            && b > MAX_EVALUATIONS
+        {
+            return Err(Error::InvalidParameter {
+                name: "termination",
+                value: count(b),
+                expected: "an evaluation budget (generations x population, or max_evaluations) of at most 10000000 (MAX_EVALUATIONS)",
             });
         }
         if let Some(e) = t.max_evaluations

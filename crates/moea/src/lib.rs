@@ -120,7 +120,10 @@ pub mod sort;
 mod stall;
 mod truncation;
 
-pub use config::{Algorithm, Config, Nsga2Options, Nsga3Options, Stall, Termination, Truncation};
+pub use config::{
+    Algorithm, Config, MAX_EVALUATIONS, MAX_GENERATIONS, MAX_POPULATION_SIZE, Nsga2Options,
+    Nsga3Options, Stall, Termination, Truncation,
+};
 pub use crowding::{CrowdingDistance, crowding_distance};
 pub use error::Error;
 pub use hypervolume::{

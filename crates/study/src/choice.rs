@@ -20,8 +20,6 @@
 //! order to ensure that the handling stability of the vehicle is optimized and improved"), and
 //! to the whole front otherwise; the normalisation is over the set the rule is applied to.
 
-use std::fmt::Write as _;
-
 use serde::Serialize;
 
 use crate::chain::N_OBJECTIVES;
@@ -185,21 +183,27 @@ impl Comparison {
     /// The table as CSV: `quantity,description,unit,original,optimised,change_percent`.
     #[must_use]
     pub fn to_csv(&self) -> String {
-        let mut s = String::from("quantity,description,unit,original,optimised,change_percent\n");
-        for r in &self.rows {
-            // Writing into a String cannot fail.
-            let _ = writeln!(
-                s,
-                "{},{},{},{},{},{}",
-                r.quantity,
-                r.description,
-                r.unit,
-                crate::figures::format_number(r.original),
-                crate::figures::format_number(r.optimised),
-                crate::figures::format_number(r.change_percent)
-            );
-        }
-        s
+        use crate::figures::{csv_text, format_number};
+        let head = [
+            "quantity",
+            "description",
+            "unit",
+            "original",
+            "optimised",
+            "change_percent",
+        ]
+        .map(str::to_owned);
+        let rows = self.rows.iter().map(|r| {
+            [
+                r.quantity.clone(),
+                r.description.clone(),
+                r.unit.clone(),
+                format_number(r.original),
+                format_number(r.optimised),
+                format_number(r.change_percent),
+            ]
+        });
+        csv_text(std::iter::once(head).chain(rows))
     }
 }
 

@@ -34,7 +34,7 @@ pub use comparison::{
 };
 pub use compliance::{fig11, fig12, fig14, fig15, fig16, fig17, fig18, fig19};
 pub use context::{Budget, FigureContext, REFERENCE_VEHICLE_TOML};
-pub use csv::{CSV_HEADER, CSV_SIGNIFICANT_FIGURES, format_number, to_csv};
+pub use csv::{CSV_HEADER, CSV_SIGNIFICANT_FIGURES, csv_text, format_number, to_csv};
 pub use error::FigureError;
 pub use kinematics::{FIG08_TRAVEL_MAX_MM, fig08, fig09};
 pub use model::{Axis, Chart, Figure, Heatmap, Panel, PointClass, Series, Style, round_sig};

@@ -5,9 +5,10 @@
 //! evaluation of the chain is a pure function of the scale factors, so a run is bit-for-bit
 //! the same for any number of threads (tested).
 
-use std::fmt::Write as _;
-
-use kandc_moea::{Config, Control, Snapshot, StopReason, Termination, optimize_observed};
+use kandc_moea::{
+    Config, Control, MAX_EVALUATIONS, MAX_GENERATIONS, MAX_POPULATION_SIZE, Snapshot, StopReason,
+    Termination, optimize_observed,
+};
 use serde::Serialize;
 
 use crate::chain::{Chain, N_OBJECTIVES};
@@ -19,12 +20,31 @@ use crate::problem::{
     SENSES, compliance_factors,
 };
 
+/// Smallest population [`OptimisationSettings::validate`] accepts.
+pub const MIN_POPULATION: usize = 4;
+
+/// A setting's number for a message: shortest decimal between 1e-4 and 1e6 (and 0),
+/// `{:.6e}` beyond, words for what is not finite (never "NaN" or 300 digits).
+fn show(v: f64) -> String {
+    if v.is_nan() {
+        "not a number".to_owned()
+    } else if v.is_infinite() {
+        if v > 0.0 { "infinity" } else { "-infinity" }.to_owned()
+    } else if v == 0.0 || (1e-4..1e6).contains(&v.abs()) {
+        v.to_string()
+    } else {
+        format!("{v:.6e}")
+    }
+}
+
 /// Settings of an optimisation run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OptimisationSettings {
-    /// Population size (at least 4).
+    /// Population size ([`MIN_POPULATION`] to [`kandc_moea::MAX_POPULATION_SIZE`]).
     pub population: usize,
-    /// Generations, the initial population counting as the first (at least 1).
+    /// Generations, the initial population counting as the first (1 to
+    /// [`kandc_moea::MAX_GENERATIONS`], and population x generations at most
+    /// [`kandc_moea::MAX_EVALUATIONS`]).
     pub generations: usize,
     /// Seed of the optimiser's random generator.
     pub seed: u64,
@@ -82,38 +102,48 @@ impl OptimisationSettings {
             value,
             allowed: allowed.to_owned(),
         };
-        if !(4..=100_000).contains(&self.population) {
+        if !(MIN_POPULATION..=MAX_POPULATION_SIZE).contains(&self.population) {
             return Err(bad(
                 "population",
                 self.population.to_string(),
-                "4 to 100000",
+                &format!("{MIN_POPULATION} to {MAX_POPULATION_SIZE}"),
             ));
         }
-        if !(1..=100_000).contains(&self.generations) {
+        if !(1..=MAX_GENERATIONS).contains(&self.generations) {
             return Err(bad(
                 "generations",
                 self.generations.to_string(),
-                "1 to 100000",
+                &format!("1 to {MAX_GENERATIONS}"),
+            ));
+        }
+        let evaluations = self.population.saturating_mul(self.generations);
+        if evaluations > MAX_EVALUATIONS {
+            return Err(bad(
+                "generations",
+                self.generations.to_string(),
+                &format!(
+                    "population x generations at most {MAX_EVALUATIONS} evaluations (here {evaluations})"
+                ),
             ));
         }
         if !(self.lower_bound.is_finite() && self.lower_bound > 0.0) {
             return Err(bad(
                 "lower_bound",
-                self.lower_bound.to_string(),
+                show(self.lower_bound),
                 "a finite value > 0 (a zero stiffness makes a mechanism)",
             ));
         }
         if !(self.upper_bound.is_finite() && self.upper_bound > self.lower_bound) {
             return Err(bad(
                 "upper_bound",
-                self.upper_bound.to_string(),
+                show(self.upper_bound),
                 "a finite value above lower_bound",
             ));
         }
         if self.max_compliance_factor.is_nan() || self.max_compliance_factor <= 1.0 {
             return Err(bad(
                 "max_compliance_factor",
-                self.max_compliance_factor.to_string(),
+                show(self.max_compliance_factor),
                 "a value > 1 (1 would leave only A = 1 exactly; inf: no limit)",
             ));
         }
@@ -380,8 +410,7 @@ pub fn optimise<M: KcModel>(
 /// `x_<name>`), then `f1..f6`, then `chosen` (1 for the chosen point).
 #[must_use]
 pub fn pareto_csv(r: &OptimisationResult) -> String {
-    use crate::figures::format_number;
-    let mut s = String::new();
+    use crate::figures::{csv_text, format_number};
     let mut head: Vec<String> = r.var_names.iter().map(|n| format!("x_{n}")).collect();
     head.extend(
         [
@@ -395,23 +424,20 @@ pub fn pareto_csv(r: &OptimisationResult) -> String {
         ]
         .map(str::to_owned),
     );
-    s.push_str(&head.join(","));
-    s.push('\n');
-    for (k, p) in r.front.iter().enumerate() {
+    let rows = r.front.iter().enumerate().map(|(k, p)| {
         let mut row: Vec<String> = p.x.iter().map(|&v| format_number(v)).collect();
         row.extend(p.f.iter().map(|&v| format_number(v)));
         row.push(u8::from(k == r.chosen).to_string());
-        s.push_str(&row.join(","));
-        s.push('\n');
-    }
-    s
+        row
+    });
+    csv_text(std::iter::once(head).chain(rows))
 }
 
 /// The history as CSV: `generation,evaluations,feasible,front_size`, then `best_f1..best_f6`
 /// and `mean_f1..mean_f6` (empty when no member was feasible).
 #[must_use]
 pub fn history_csv(r: &OptimisationResult) -> String {
-    use crate::figures::format_number;
+    use crate::figures::{csv_text, format_number};
     let num = |v: f64| {
         if v.is_finite() {
             format_number(v)
@@ -419,15 +445,12 @@ pub fn history_csv(r: &OptimisationResult) -> String {
             String::new()
         }
     };
-    let mut s = String::from("generation,evaluations,feasible,front_size");
-    for k in 1..=N_OBJECTIVES {
-        let _ = write!(s, ",best_f{k}");
-    }
-    for k in 1..=N_OBJECTIVES {
-        let _ = write!(s, ",mean_f{k}");
-    }
-    s.push('\n');
-    for h in &r.history {
+    let mut head: Vec<String> = ["generation", "evaluations", "feasible", "front_size"]
+        .map(str::to_owned)
+        .to_vec();
+    head.extend((1..=N_OBJECTIVES).map(|k| format!("best_f{k}")));
+    head.extend((1..=N_OBJECTIVES).map(|k| format!("mean_f{k}")));
+    let rows = r.history.iter().map(|h| {
         let mut row = vec![
             h.generation.to_string(),
             h.evaluations.to_string(),
@@ -436,8 +459,7 @@ pub fn history_csv(r: &OptimisationResult) -> String {
         ];
         row.extend(h.best.iter().map(|&v| num(v)));
         row.extend(h.mean.iter().map(|&v| num(v)));
-        s.push_str(&row.join(","));
-        s.push('\n');
-    }
-    s
+        row
+    });
+    csv_text(std::iter::once(head).chain(rows))
 }

@@ -13,8 +13,6 @@
 //! extrapolation of the linear model; read the optimised vehicle's K&C (`study.json`) before
 //! building it.
 
-use std::fmt::Write as _;
-
 use kandc_handling3dof::VehicleParams;
 use kandc_moea::Control;
 use serde::Serialize;
@@ -149,13 +147,21 @@ pub fn run_study<M: KcModel>(
 /// `rank,stiffness,axle,bushing,direction,design_value,unit,e_f1..e_f6,influence,selected`.
 #[must_use]
 pub fn table2_csv(table: &SensitivityTable, selected: &[StiffnessId]) -> String {
-    use crate::figures::format_number;
-    let mut s = String::from("rank,stiffness,axle,bushing,direction,design_value,unit");
-    for k in 1..=N_OBJECTIVES {
-        let _ = write!(s, ",e_f{k}");
-    }
-    s.push_str(",influence,selected\n");
-    for (rank, r) in table.rows.iter().enumerate() {
+    use crate::figures::{csv_text, format_number};
+    let mut head: Vec<String> = [
+        "rank",
+        "stiffness",
+        "axle",
+        "bushing",
+        "direction",
+        "design_value",
+        "unit",
+    ]
+    .map(str::to_owned)
+    .to_vec();
+    head.extend((1..=N_OBJECTIVES).map(|k| format!("e_f{k}")));
+    head.extend(["influence", "selected"].map(str::to_owned));
+    let rows = table.rows.iter().enumerate().map(|(rank, r)| {
         let mut row = vec![
             (rank + 1).to_string(),
             r.name.clone(),
@@ -168,10 +174,9 @@ pub fn table2_csv(table: &SensitivityTable, selected: &[StiffnessId]) -> String 
         row.extend(r.elasticity.iter().map(|&e| format_number(e)));
         row.push(format_number(r.influence));
         row.push(u8::from(selected.contains(&r.stiffness)).to_string());
-        s.push_str(&row.join(","));
-        s.push('\n');
-    }
-    s
+        row
+    });
+    csv_text(std::iter::once(head).chain(rows))
 }
 
 /// Run the study on a vehicle file's text with the compliance crate's K&C.

@@ -4,7 +4,8 @@
 use kandc_bushing::RubberBush;
 use kandc_bushing::rubber::MIN_RELATIVE_WALL;
 
-use crate::failure::{CmdResult, Failure};
+use crate::failure::{CmdResult, Failure, show};
+use crate::output::{emit, to_json};
 
 /// Output format of `kandc bushing`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -17,24 +18,35 @@ pub(crate) enum Format {
 
 /// Options of `kandc bushing`.
 #[derive(Debug, clap::Args)]
-#[command(allow_negative_numbers = true)]
+#[command(
+    allow_negative_numbers = true,
+    after_help = "Every length and the modulus must be finite and greater than zero; r2 must exceed \
+r1 by more than 0.1 % of r1.
+
+Examples:
+  kandc bushing --inner-radius 0.012 --outer-radius 0.030 --length 0.050 --shear-modulus 1e6
+  kandc bushing --inner-radius 0.012 --outer-radius 0.030 --length 0.050 --shear-modulus 1e6 --format json"
+)]
 pub(crate) struct Args {
-    /// Inner (sleeve) radius r1, m.
+    /// Inner (sleeve) radius r1, m (> 0).
     #[arg(long, value_name = "M")]
     pub(crate) inner_radius: f64,
     /// Outer (housing) radius r2, m; greater than r1.
     #[arg(long, value_name = "M")]
     pub(crate) outer_radius: f64,
-    /// Bonded length L along the axis, m.
+    /// Bonded length L along the axis, m (> 0).
     #[arg(long, value_name = "M")]
     pub(crate) length: f64,
-    /// Shear modulus G of the rubber, Pa.
+    /// Shear modulus G of the rubber, Pa (> 0).
     #[arg(long, value_name = "PA")]
     pub(crate) shear_modulus: f64,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub(crate) format: Format,
 }
+
+// The help text spells the wall limit out (0.1 %); keep them in step.
+const _: () = assert!(MIN_RELATIVE_WALL == 1e-3);
 
 /// Check the options, naming them as the user typed them.
 fn check(args: &Args) -> anyhow::Result<RubberBush> {
@@ -46,23 +58,25 @@ fn check(args: &Args) -> anyhow::Result<RubberBush> {
     ] {
         if !(value.is_finite() && value > 0.0) {
             anyhow::bail!(
-                "{option} {value} {unit} is not allowed: it must be a finite number greater than zero"
+                "{option} {} {unit} is not allowed: it must be a finite number greater than zero",
+                show(value)
             );
         }
     }
     if args.outer_radius <= args.inner_radius {
         anyhow::bail!(
             "outer radius {} m must exceed inner radius {} m",
-            args.outer_radius,
-            args.inner_radius
+            show(args.outer_radius),
+            show(args.inner_radius)
         );
     }
     let min_outer = args.inner_radius * (1.0 + MIN_RELATIVE_WALL);
     if args.outer_radius <= min_outer {
         anyhow::bail!(
-            "outer radius {} m must exceed inner radius {} m by more than {MIN_RELATIVE_WALL} of it ({min_outer} m): a thinner wall is no real bush",
-            args.outer_radius,
-            args.inner_radius
+            "outer radius {} m must exceed inner radius {} m by more than {MIN_RELATIVE_WALL} of it ({} m): a thinner wall is no real bush",
+            show(args.outer_radius),
+            show(args.inner_radius),
+            show(min_outer)
         );
     }
     Ok(RubberBush {
@@ -77,27 +91,24 @@ fn check(args: &Args) -> anyhow::Result<RubberBush> {
 pub(crate) fn run(args: &Args) -> CmdResult {
     let bush = check(args).map_err(Failure::input)?;
     let k = bush.stiffness().map_err(Failure::input)?;
+    let json = to_json("bushing", &k)?;
     let text = match args.format {
-        Format::Json => {
-            let mut s = serde_json::to_string_pretty(&k).map_err(Failure::compute)?;
-            s.push('\n');
-            s
-        }
+        Format::Json => json,
         Format::Text => format!(
             "bonded rubber bush: r1 = {} m, r2 = {} m, L = {} m, G = {} Pa\n\
              radial     {:>12.6e} N/m\n\
              axial      {:>12.6e} N/m\n\
              torsional  {:>12.6e} N m/rad\n\
              conical    {:>12.6e} N m/rad\n",
-            bush.inner_radius_m,
-            bush.outer_radius_m,
-            bush.length_m,
-            bush.shear_modulus_pa,
+            show(bush.inner_radius_m),
+            show(bush.outer_radius_m),
+            show(bush.length_m),
+            show(bush.shear_modulus_pa),
             k.radial_n_per_m,
             k.axial_n_per_m,
             k.torsional_nm_per_rad,
             k.conical_nm_per_rad,
         ),
     };
-    crate::output::emit(None, &text).map_err(Failure::compute)
+    emit(None, &text)
 }

@@ -6,10 +6,13 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use anyhow::anyhow;
+
 use kandc_compliance::coefficients::{AxleCoefficients, axle_coefficients, axle_model};
 use kandc_compliance::vehicle::{Axle, parse_vehicle};
 
 use crate::failure::{CmdResult, Failure};
+use crate::output::{check_file_target, csv_records, emit, to_json};
 
 /// Output format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -24,6 +27,9 @@ pub(crate) enum Format {
 
 /// Options of `kandc coefficients`.
 #[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:
+  kandc coefficients
+  kandc coefficients --vehicle my_car.toml --format csv --out coefficients.csv")]
 pub(crate) struct Args {
     /// Vehicle file (default: the embedded reference sedan).
     #[arg(long, value_name = "FILE")]
@@ -38,6 +44,9 @@ pub(crate) struct Args {
 
 /// Run `kandc coefficients`.
 pub(crate) fn run(args: &Args) -> CmdResult {
+    if let Some(out) = &args.out {
+        check_file_target(out)?;
+    }
     let text =
         crate::vehicle_source::vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
     let resolved = parse_vehicle(&text)
@@ -48,6 +57,13 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     for axle in [Axle::Front, Axle::Rear] {
         let m = axle_model(&resolved, axle).map_err(Failure::input)?;
         let c = axle_coefficients(&m, &m.unit_scales()).map_err(Failure::compute)?;
+        // Checked here, by name: a JSON value below would hold `null` for a non-finite number.
+        if let Err(path) = crate::finite::check_finite(&c) {
+            return Err(Failure::compute(anyhow!(
+                "the {} axle's coefficient `{path}` is not finite (not a number or infinite); nothing was written",
+                axle.key()
+            )));
+        }
         all.push((axle, c));
     }
     let mut out = String::new();
@@ -62,22 +78,18 @@ pub(crate) fn run(args: &Args) -> CmdResult {
                     )
                 })
                 .collect();
-            out = serde_json::to_string_pretty(&map).map_err(Failure::compute)?;
-            out.push('\n');
+            out = to_json("coefficients", &map)?;
         }
         Format::Csv => {
-            out.push_str("axle");
-            for n in AxleCoefficients::NAMES {
-                let _ = write!(out, ",{n}");
-            }
-            out.push('\n');
-            for (a, c) in &all {
-                out.push_str(a.key());
-                for v in c.values() {
-                    let _ = write!(out, ",{v:.6e}");
-                }
-                out.push('\n');
-            }
+            let header = std::iter::once("axle".to_owned())
+                .chain(AxleCoefficients::NAMES.iter().map(|n| (*n).to_owned()))
+                .collect::<Vec<_>>();
+            let rows = all.iter().map(|(a, c)| {
+                std::iter::once(a.key().to_owned())
+                    .chain(c.values().iter().map(|v| format!("{v:.6e}")))
+                    .collect::<Vec<_>>()
+            });
+            out = csv_records("coefficients", std::iter::once(header).chain(rows))?;
         }
         Format::Table => {
             let _ = writeln!(out, "{:<40} {:>14} {:>14}", "coefficient", "front", "rear");
@@ -87,5 +99,5 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             }
         }
     }
-    crate::output::emit(args.out.as_deref(), &out).map_err(Failure::input)
+    emit(args.out.as_deref(), &out)
 }

@@ -3,17 +3,18 @@
 //! elastokinematic equilibrium of `kandc_compliance`; `--matrix` prints the axle's
 //! wheel-centre compliance matrix instead.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use kandc_compliance::coefficients::{LinearSolver, axle_model};
-use kandc_compliance::curves::{LoadKind, LoadMode, range_values, sweep};
+use kandc_compliance::curves::{LoadKind, LoadMode, sweep};
 use kandc_compliance::solver::SolverSettings;
 use kandc_compliance::suspension::from_vehicle::suspension_input;
 use kandc_compliance::suspension::{Joints, Layout, SuspensionModel};
 use kandc_compliance::vehicle::{Axle as VehicleAxle, parse_vehicle};
 
 use crate::failure::{CmdResult, Failure};
+use crate::output::{check_file_target, csv_records, emit};
+use crate::range::{LOAD_FORCE, LOAD_TORQUE, Range};
 
 /// Which axle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -47,6 +48,9 @@ pub(crate) enum Mode {
 
 /// Options of `kandc compliance`.
 #[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:
+  kandc compliance --axle front --load lateral --range -3000:3000:250
+  kandc compliance --axle rear --matrix --out rear_compliance.csv")]
 pub(crate) struct Args {
     /// Which axle.
     #[arg(long, value_enum)]
@@ -57,10 +61,11 @@ pub(crate) struct Args {
     /// Parallel or opposite loading of the two wheels.
     #[arg(long, value_enum, default_value_t = Mode::Parallel)]
     pub(crate) mode: Mode,
-    /// Load range MIN:MAX:STEP (N, or N m for the aligning torque); default -3000:3000:250
-    /// (-150:150:10 for the aligning torque).
+    /// Load range, MIN:MAX:STEP in N (-50000 <= MIN <= MAX <= 50000 N), or in N m for the
+    /// aligning torque (-5000 <= MIN <= MAX <= 5000 N m); STEP > 0, at most 100000 values.
+    /// Default -3000:3000:250 (-150:150:10 for the aligning torque).
     #[arg(long, value_name = "MIN:MAX:STEP", allow_hyphen_values = true)]
-    pub(crate) range: Option<String>,
+    pub(crate) range: Option<Range>,
     /// Vehicle file (default: the embedded reference sedan).
     #[arg(long, value_name = "FILE")]
     pub(crate) vehicle: Option<PathBuf>,
@@ -72,21 +77,26 @@ pub(crate) struct Args {
     pub(crate) out: Option<PathBuf>,
 }
 
-fn parse_range(s: &str) -> anyhow::Result<(f64, f64, f64)> {
-    let parts: Vec<&str> = s.split(':').collect();
-    if parts.len() != 3 {
-        anyhow::bail!("--range {s:?} is not allowed: expected MIN:MAX:STEP");
-    }
-    let num = |p: &str| {
-        p.trim()
-            .parse::<f64>()
-            .map_err(|_| anyhow::anyhow!("--range {s:?} is not allowed: {p:?} is not a number"))
-    };
-    Ok((num(parts[0])?, num(parts[1])?, num(parts[2])?))
-}
-
 /// Run `kandc compliance`.
 pub(crate) fn run(args: &Args) -> CmdResult {
+    let (kind, spec, default) = match args.load {
+        Load::Lateral => (LoadKind::Lateral, &LOAD_FORCE, (-3000.0, 3000.0, 250.0)),
+        Load::Longitudinal => (
+            LoadKind::Longitudinal,
+            &LOAD_FORCE,
+            (-3000.0, 3000.0, 250.0),
+        ),
+        Load::Aligning => (LoadKind::Aligning, &LOAD_TORQUE, (-150.0, 150.0, 10.0)),
+    };
+    let (min, max, step) = default;
+    let values = args
+        .range
+        .unwrap_or(Range { min, max, step })
+        .values(spec)
+        .map_err(Failure::input)?;
+    if let Some(out) = &args.out {
+        check_file_target(out)?;
+    }
     let text =
         crate::vehicle_source::vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
     let vehicle = parse_vehicle(&text).map_err(Failure::input)?;
@@ -95,7 +105,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         Axle::Front => VehicleAxle::Front,
         Axle::Rear => VehicleAxle::Rear,
     };
-    let mut out = String::new();
+    let mut records: Vec<Vec<String>> = Vec::new();
     if args.matrix {
         let m = axle_model(&resolved, axle).map_err(Failure::compute)?;
         let c = m
@@ -104,33 +114,21 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         let sides = ["left", "right"];
         let load = ["fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm"];
         let resp = ["x_m", "y_m", "z_m", "rx_rad", "ry_rad", "rz_rad"];
-        out.push_str("response");
+        let mut head = vec!["response".to_owned()];
         for s in sides {
             for l in load {
-                let _ = write!(out, ",per_{s}_{l}");
+                head.push(format!("per_{s}_{l}"));
             }
         }
-        out.push('\n');
+        records.push(head);
         for (si, s) in sides.iter().enumerate() {
             for (ri, r) in resp.iter().enumerate() {
-                let _ = write!(out, "{s}_{r}");
-                for j in 0..12 {
-                    let _ = write!(out, ",{:.6e}", c[(6 * si + ri, j)]);
-                }
-                out.push('\n');
+                let mut row = vec![format!("{s}_{r}")];
+                row.extend((0..12).map(|j| format!("{:.6e}", c[(6 * si + ri, j)])));
+                records.push(row);
             }
         }
     } else {
-        let (kind, default) = match args.load {
-            Load::Lateral => (LoadKind::Lateral, (-3000.0, 3000.0, 250.0)),
-            Load::Longitudinal => (LoadKind::Longitudinal, (-3000.0, 3000.0, 250.0)),
-            Load::Aligning => (LoadKind::Aligning, (-150.0, 150.0, 10.0)),
-        };
-        let (min, max, step) = match &args.range {
-            Some(r) => parse_range(r).map_err(Failure::input)?,
-            None => default,
-        };
-        let values = range_values(min, max, step).map_err(Failure::input)?;
         let mode = match args.mode {
             Mode::Parallel => LoadMode::Parallel,
             Mode::Opposite => LoadMode::Opposite,
@@ -144,34 +142,34 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         .map_err(Failure::input)?;
         let pts = sweep(&model, kind, mode, &values, &SolverSettings::default())
             .map_err(Failure::compute)?;
-        out.push_str(if kind == LoadKind::Aligning {
+        let load_column = if kind == LoadKind::Aligning {
             "load_nm"
         } else {
             "load_n"
-        });
-        out.push_str(",toe_deg,camber_deg");
+        };
+        let mut head = vec![
+            load_column.to_owned(),
+            "toe_deg".to_owned(),
+            "camber_deg".to_owned(),
+        ];
         for b in &model.bushing_names {
-            let _ = write!(
-                out,
-                ",{b}_fx_n,{b}_fy_n,{b}_fz_n,{b}_mx_nm,{b}_my_nm,{b}_mz_nm"
-            );
-        }
-        out.push('\n');
-        for p in &pts {
-            let _ = write!(
-                out,
-                "{},{:.6},{:.6}",
-                p.load,
-                p.toe_rad.to_degrees() + 0.0,
-                p.camber_rad.to_degrees() + 0.0
-            );
-            for b in &p.bushings {
-                for v in b {
-                    let _ = write!(out, ",{:.3}", v + 0.0);
-                }
+            for c in ["fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm"] {
+                head.push(format!("{b}_{c}"));
             }
-            out.push('\n');
+        }
+        records.push(head);
+        for p in &pts {
+            let mut row = vec![
+                format!("{}", p.load),
+                format!("{:.6}", p.toe_rad.to_degrees() + 0.0),
+                format!("{:.6}", p.camber_rad.to_degrees() + 0.0),
+            ];
+            for b in &p.bushings {
+                row.extend(b.iter().map(|v| format!("{:.3}", v + 0.0)));
+            }
+            records.push(row);
         }
     }
-    crate::output::emit(args.out.as_deref(), &out).map_err(Failure::input)
+    let out = csv_records("compliance", &records)?;
+    emit(args.out.as_deref(), &out)
 }

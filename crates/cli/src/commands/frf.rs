@@ -18,30 +18,40 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context;
 use kandc_handling3dof::tyre::NonlinearTyres;
 use kandc_handling3dof::{VehicleParams, frequency_response};
 use kandc_study::{KcModel, StudyError};
-use serde::Serialize;
 
 use crate::failure::{CmdResult, Failure};
+use crate::output::{check_file_target, emit, to_csv};
+use crate::range::{FREQ, Range};
 
-/// Help text shared by the handling commands about the K&C values they use.
-pub(crate) const KC_NOTE: &str = "K&C: the vehicle's own, from the compliance solver on its \
-hardpoints and bushings at design: roll-centre heights, roll steer and camber, lateral and \
-aligning-moment compliance steer and camber, roll stiffness (with the anti-roll bar); roll damping \
-from the dampers";
+/// Help text shared by the handling commands about the K&C values they use (a macro, so that
+/// each command can append its examples with `concat!`).
+macro_rules! kc_note {
+    () => {
+        "K&C: the vehicle's own, from the compliance solver on its hardpoints and bushings at \
+design: roll-centre heights, roll steer and camber, lateral and aligning-moment compliance steer \
+and camber, roll stiffness (with the anti-roll bar); roll damping from the dampers."
+    };
+}
+pub(crate) use kc_note;
 
 /// Options of `kandc frf`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = KC_NOTE)]
+#[command(after_help = concat!(kc_note!(), "
+
+Examples:
+  kandc frf --speed 100 --freq 0:3:0.01
+  kandc frf --vehicle my_car.toml --out frf.csv"))]
 pub(crate) struct Args {
     /// The vehicle and its test speed.
     #[command(flatten)]
     pub(crate) vehicle: VehicleAtSpeed,
-    /// Frequencies MIN:MAX:STEP in Hz (default: the file's sweep band in 0.01 Hz steps).
-    #[arg(long, value_name = "MIN:MAX:STEP")]
-    pub(crate) freq: Option<String>,
+    /// Frequencies, MIN:MAX:STEP in Hz (0 <= MIN <= MAX <= 1000 Hz, STEP > 0, at most 100000
+    /// values; default: the file's sweep band in 0.01 Hz steps).
+    #[arg(long, value_name = "MIN:MAX:STEP", allow_hyphen_values = true)]
+    pub(crate) freq: Option<Range>,
     /// Write the CSV to this file (atomically) instead of standard output.
     #[arg(long, value_name = "FILE")]
     pub(crate) out: Option<PathBuf>,
@@ -49,18 +59,31 @@ pub(crate) struct Args {
 
 /// Run `kandc frf`.
 pub(crate) fn run(args: &Args) -> CmdResult {
-    let setup = args.vehicle.load()?;
+    if let Some(out) = &args.out {
+        check_file_target(out)?;
+    }
     let freqs = match &args.freq {
-        Some(spec) => {
-            parse_range("--freq", spec, "Hz", 0.0, f64::INFINITY).map_err(Failure::input)?
+        Some(range) => Some(range.values(&FREQ).map_err(Failure::input)?),
+        None => None,
+    };
+    let setup = args.vehicle.load()?;
+    let freqs = match freqs {
+        Some(f) => f,
+        None => Range {
+            min: setup.sweep_min_hz,
+            max: setup.sweep_max_hz,
+            step: 0.01,
         }
-        None => {
-            range_values(setup.sweep_min_hz, setup.sweep_max_hz, 0.01).map_err(Failure::input)?
-        }
+        .values(&FREQ)
+        .map_err(|e| {
+            Failure::input(anyhow::anyhow!(
+                "the vehicle file's sweep band ([test] sweep_min_hz to sweep_max_hz in 0.01 Hz steps, the default of --freq): {e}"
+            ))
+        })?,
     };
     let rows = frequency_response(&setup.params, &freqs).map_err(Failure::compute)?;
-    let text = to_csv(&rows).map_err(Failure::compute)?;
-    crate::output::emit(args.out.as_deref(), &text).map_err(Failure::compute)
+    let text = to_csv("frf", &rows)?;
+    emit(args.out.as_deref(), &text)
 }
 
 /// `--vehicle FILE` and `--speed KMH` of the handling commands.
@@ -69,7 +92,7 @@ pub(crate) struct VehicleAtSpeed {
     /// Vehicle file (default: the embedded reference sedan).
     #[arg(long, value_name = "FILE")]
     pub(crate) vehicle: Option<PathBuf>,
-    /// Speed in km/h (default: the vehicle file's `[test] speed_kmh`).
+    /// Speed in km/h, 0 < speed <= 500 (default: the vehicle file's `[test] speed_kmh`).
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     pub(crate) speed: Option<f64>,
 }
@@ -148,63 +171,6 @@ pub(crate) fn handling_setup(text: &str) -> Result<Setup, StudyError> {
     })
 }
 
-/// Parse `MIN:MAX:STEP` in `unit`, with `lo <= MIN <= MAX <= hi`, into the values.
-pub(crate) fn parse_range(
-    flag: &str,
-    spec: &str,
-    unit: &str,
-    lo: f64,
-    hi: f64,
-) -> anyhow::Result<Vec<f64>> {
-    let parts: Vec<&str> = spec.split(':').collect();
-    let [min, max, step] = parts.as_slice() else {
-        anyhow::bail!(
-            "{flag} {spec:?} is not allowed: expected MIN:MAX:STEP in {unit}, e.g. 0:3:0.01"
-        );
-    };
-    let num = |what: &str, s: &str| -> anyhow::Result<f64> {
-        let v = s
-            .trim()
-            .parse::<f64>()
-            .with_context(|| format!("{flag} {spec:?}: {what} {s:?} is not a number ({unit})"))?;
-        anyhow::ensure!(v.is_finite(), "{flag} {spec:?}: {what} must be finite");
-        Ok(v)
-    };
-    let (min, max, step) = (num("MIN", min)?, num("MAX", max)?, num("STEP", step)?);
-    anyhow::ensure!(
-        min >= lo,
-        "{flag} {spec:?} is not allowed: MIN must be >= {lo} {unit}"
-    );
-    anyhow::ensure!(
-        max <= hi,
-        "{flag} {spec:?} is not allowed: MAX must be <= {hi} {unit}"
-    );
-    range_values(min, max, step).with_context(|| format!("{flag} {spec:?} is not allowed"))
-}
-
-/// `min, min + step, ...` up to `max` (inclusive within rounding), at most 100 000 values.
-pub(crate) fn range_values(min: f64, max: f64, step: f64) -> anyhow::Result<Vec<f64>> {
-    anyhow::ensure!(step > 0.0, "STEP must be > 0 (got {step})");
-    anyhow::ensure!(max >= min, "MAX must be >= MIN (got {min} .. {max})");
-    let n = ((max - min) / step + 1e-9).floor();
-    anyhow::ensure!(n < 1e5, "too many values ({n}); at most 100000");
-    // n is finite, non-negative and below 1e5.
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let n = n as usize;
-    Ok((0..=n).map(|i| min + step * i as f64).collect())
-}
-
-/// Rows as CSV with a header row (the field names).
-pub(crate) fn to_csv<T: Serialize>(rows: &[T]) -> anyhow::Result<String> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    for r in rows {
-        w.serialize(r)?;
-    }
-    Ok(String::from_utf8(
-        w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?,
-    )?)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -237,18 +203,5 @@ mod tests {
     fn a_broken_vehicle_file_is_bad_input() {
         let e = handling_setup("schema_version = 1").err().unwrap();
         assert!(matches!(e, StudyError::Vehicle { .. }), "{e}");
-    }
-
-    #[test]
-    fn ranges_are_checked() {
-        assert_eq!(
-            range_values(0.0, 1.0, 0.25).unwrap(),
-            vec![0.0, 0.25, 0.5, 0.75, 1.0]
-        );
-        assert!(parse_range("--freq", "1:0:0.1", "Hz", 0.0, 10.0).is_err());
-        assert!(parse_range("--freq", "-1:1:0.1", "Hz", 0.0, 10.0).is_err());
-        assert!(parse_range("--freq", "0:1:0", "Hz", 0.0, 10.0).is_err());
-        assert!(parse_range("--freq", "0:1", "Hz", 0.0, 10.0).is_err());
-        assert!(parse_range("--freq", "0:x:1", "Hz", 0.0, 10.0).is_err());
     }
 }

@@ -5,15 +5,15 @@
 //! The hardpoints are read from the vehicle file's `[front.hardpoints]`, `[rear.hardpoints]`,
 //! `[rear.members]`, `[rear.spring]` and `[rear.damper]` tables.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use anyhow::Context;
-use kandc_kinematics::sweep::{sweep_opposite, sweep_parallel, travel_values};
+use kandc_kinematics::sweep::{sweep_opposite, sweep_parallel};
 use kandc_kinematics::{Method, Suspension, WheelKinematics};
 use serde::Serialize;
 
 use crate::failure::{CmdResult, Failure};
+use crate::output::{check_file_target, csv_records, emit, to_json};
+use crate::range::{Range, TRAVEL};
 
 /// Which axle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -44,6 +44,9 @@ pub(crate) enum Format {
 
 /// Options of `kandc kinematics`.
 #[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:
+  kandc kinematics --axle front --travel -80:80:5
+  kandc kinematics --axle rear --mode opposite --format json --out rear_roll.json")]
 pub(crate) struct Args {
     /// Which axle.
     #[arg(long, value_enum)]
@@ -51,14 +54,15 @@ pub(crate) struct Args {
     /// Parallel or opposite wheel travel.
     #[arg(long, value_enum, default_value_t = Mode::Parallel)]
     pub(crate) mode: Mode,
-    /// Wheel travel of the left wheel, MIN:MAX:STEP in mm (positive in bump).
+    /// Wheel travel of the left wheel, MIN:MAX:STEP in mm (positive in bump; -500 <= MIN <=
+    /// MAX <= 500 mm, STEP > 0, at most 100000 values).
     #[arg(
         long,
         value_name = "MIN:MAX:STEP",
         default_value = "-80:80:5",
         allow_hyphen_values = true
     )]
-    pub(crate) travel: String,
+    pub(crate) travel: Range,
     /// Vehicle file (default: the embedded reference sedan).
     #[arg(long, value_name = "FILE")]
     pub(crate) vehicle: Option<PathBuf>,
@@ -94,24 +98,6 @@ struct Row {
 const HEADER: &str = "travel_mm,toe_deg,camber_deg,caster_deg,kingpin_deg,wheel_centre_x_mm,wheel_centre_y_mm,\
 scrub_radius_mm,mechanical_trail_mm,roll_centre_height_mm,roll_centre_y_mm,kingpin_offset_wheel_centre_mm,\
 bump_steer_deg_per_m,camber_gain_deg_per_m,spring_length_mm,damper_length_mm";
-
-/// Parse `MIN:MAX:STEP` (mm) into travels in m.
-fn parse_travel(spec: &str) -> anyhow::Result<Vec<f64>> {
-    let parts: Vec<&str> = spec.split(':').collect();
-    let [min, max, step] = parts.as_slice() else {
-        anyhow::bail!(
-            "--travel {spec:?} is not allowed: expected MIN:MAX:STEP in mm, e.g. -80:80:5"
-        );
-    };
-    let num = |what: &str, s: &str| -> anyhow::Result<f64> {
-        s.trim()
-            .parse::<f64>()
-            .with_context(|| format!("--travel {spec:?}: {what} {s:?} is not a number (mm)"))
-    };
-    let (min, max, step) = (num("MIN", min)?, num("MAX", max)?, num("STEP", step)?);
-    travel_values(min * 1e-3, max * 1e-3, step * 1e-3)
-        .with_context(|| format!("--travel {spec:?} (mm) is not allowed"))
-}
 
 /// The axle's suspension from the validated vehicle file.
 fn suspension(text: &str, axle: Axle) -> Result<Suspension, Failure> {
@@ -158,12 +144,11 @@ fn num(x: f64) -> String {
     }
 }
 
-fn csv(rows: &[Row]) -> String {
-    let mut out = String::from(HEADER);
-    out.push('\n');
-    for r in rows {
-        let opt = |v: Option<f64>| v.map(num).unwrap_or_default();
-        let cells = [
+/// The rows as CSV, numbers with 6 decimals, refused if one is not finite.
+fn csv(rows: &[Row]) -> Result<String, Failure> {
+    let opt = |v: Option<f64>| v.map(num).unwrap_or_default();
+    let body = rows.iter().map(|r| {
+        vec![
             num(r.travel_mm),
             num(r.toe_deg),
             num(r.camber_deg),
@@ -180,10 +165,10 @@ fn csv(rows: &[Row]) -> String {
             num(r.camber_gain_deg_per_m),
             opt(r.spring_length_mm),
             opt(r.damper_length_mm),
-        ];
-        let _ = writeln!(out, "{}", cells.join(","));
-    }
-    out
+        ]
+    });
+    let header = HEADER.split(',').map(str::to_owned).collect();
+    csv_records("kinematics", std::iter::once(header).chain(body))
 }
 
 /// A kinematics failure: a travel the linkage cannot reach is bad input (exit 2), anything
@@ -197,7 +182,10 @@ fn failure(e: kandc_kinematics::KinematicsError) -> Failure {
 
 /// Run `kandc kinematics`.
 pub(crate) fn run(args: &Args) -> CmdResult {
-    let travels = parse_travel(&args.travel).map_err(Failure::input)?;
+    let travels = args.travel.values(&TRAVEL).map_err(Failure::input)?;
+    if let Some(out) = &args.out {
+        check_file_target(out)?;
+    }
     let text =
         crate::vehicle_source::vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
     let s = suspension(&text, args.axle)?;
@@ -218,7 +206,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
                 let rc = p.roll_centre.ok_or_else(|| {
                     Failure::compute(anyhow::anyhow!(
                         "the roll centre is at infinity at travel {} mm (the wheels' instant-centre lines are parallel)",
-                        p.left.travel_m * 1e3
+                        crate::failure::show(p.left.travel_m * 1e3)
                     ))
                 })?;
                 rows.push(row(&p.left, Some((rc.x, rc.y))));
@@ -227,40 +215,15 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         }
     };
     let text = match args.format {
-        Format::Csv => csv(&rows),
-        Format::Json => {
-            let mut s = serde_json::to_string_pretty(&rows).map_err(Failure::compute)?;
-            s.push('\n');
-            s
-        }
+        Format::Csv => csv(&rows)?,
+        Format::Json => to_json("kinematics", &rows)?,
     };
-    crate::output::emit(args.out.as_deref(), &text).map_err(Failure::compute)
+    emit(args.out.as_deref(), &text)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn travel_spec_parses_in_mm() {
-        let t = parse_travel("-80:80:5").unwrap();
-        assert_eq!(t.len(), 33);
-        assert!((t[0] + 0.08).abs() < 1e-15 && (t[32] - 0.08).abs() < 1e-12);
-    }
-
-    #[test]
-    fn bad_travel_specs_are_rejected() {
-        for bad in [
-            "-80:80",
-            "a:80:5",
-            "80:-80:5",
-            "-80:80:0",
-            "-80:80:-5",
-            "1:2:3:4",
-        ] {
-            assert!(parse_travel(bad).is_err(), "{bad}");
-        }
-    }
 
     #[test]
     fn csv_header_has_the_documented_columns_first() {

@@ -5,7 +5,6 @@
 //! `{"vehicle", "speed_kmh", "objectives": [{"id", "name", "value", "unit", "sense"}, ...],
 //! "yaw_peak", "iso7401", "understeer", "modes"}`. `--format csv` prints `id,name,value,unit,sense`.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use kandc_handling3dof::objectives::{Iso7401Values, PeakLocation, iso7401_values};
@@ -14,8 +13,9 @@ use kandc_handling3dof::tf::{Mode, modes};
 use kandc_handling3dof::{Objectives, StateSpace, objectives};
 use serde::Serialize;
 
-use super::frf::{KC_NOTE, VehicleAtSpeed, to_csv};
+use super::frf::{VehicleAtSpeed, kc_note};
 use crate::failure::{CmdResult, Failure};
+use crate::output::{check_file_target, emit, to_csv, to_json};
 
 /// Output format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -28,7 +28,11 @@ pub(crate) enum Format {
 
 /// Options of `kandc objectives`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = KC_NOTE)]
+#[command(after_help = concat!(kc_note!(), "
+
+Examples:
+  kandc objectives
+  kandc objectives --vehicle my_car.toml --speed 80 --format csv --out objectives.csv"))]
 pub(crate) struct Args {
     /// The vehicle and its test speed.
     #[command(flatten)]
@@ -80,11 +84,14 @@ fn rows(o: &Objectives) -> Vec<ObjectiveRow> {
 
 /// Run `kandc objectives`.
 pub(crate) fn run(args: &Args) -> CmdResult {
+    if let Some(out) = &args.out {
+        check_file_target(out)?;
+    }
     let setup = args.vehicle.load()?;
     let p = &setup.params;
     let o = objectives(p).map_err(Failure::compute)?;
     let text = match args.format {
-        Format::Csv => to_csv(&rows(&o)).map_err(Failure::compute)?,
+        Format::Csv => to_csv("objectives", &rows(&o))?,
         Format::Json => {
             let ss = StateSpace::new(p).map_err(Failure::compute)?;
             let report = Report {
@@ -95,10 +102,8 @@ pub(crate) fn run(args: &Args) -> CmdResult {
                 understeer: understeer(p).map_err(Failure::compute)?,
                 modes: modes(&ss),
             };
-            let mut s = serde_json::to_string_pretty(&report).map_err(Failure::compute)?;
-            let _ = writeln!(s);
-            s
+            to_json("objectives", &report)?
         }
     };
-    crate::output::emit(args.out.as_deref(), &text).map_err(Failure::compute)
+    emit(args.out.as_deref(), &text)
 }

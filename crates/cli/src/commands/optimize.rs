@@ -9,15 +9,13 @@
 //!
 //! Variables: `--vars a.z,b.tz,...` (`bushing.direction`, as `kandc sensitivity` prints
 //! them), or the `--select` most influential stiffnesses, each scale factor within `--bounds
-//! LO:HI` (default 0.001:2.5). Each file is written atomically (a
-//! temporary file, then renamed), after the run. A progress bar goes to standard error on a
-//! terminal; nothing when it is not one. Ctrl-C stops after the current generation and the
-//! files hold what is finished.
+//! LO:HI` (default 0.001:2.5). The four files are written as one set, whole, after the run
+//! (`crate::output`). A progress bar goes to standard error on a terminal; nothing when it is
+//! not one. Ctrl-C stops after the current generation: the files hold what is finished,
+//! `chosen.json` says `"complete": false` and why, and the exit code is 130.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 use kandc_moea::Control;
 use kandc_study::optimisation::{
@@ -32,11 +30,22 @@ use serde::Serialize;
 use super::sensitivity::study_failure;
 use crate::failure::{CmdResult, Failure};
 use crate::optimisation_args::OptimisationArgs;
-use crate::output::write_files;
+use crate::output::{OutFile, check_folder_target, to_json, write_folder};
 use crate::vehicle_source::vehicle_text;
+use crate::{interrupt, limits};
 
 /// Options of `kandc optimize`.
 #[derive(Debug, clap::Args)]
+#[command(
+    after_help = "Output: --out DIR gets pareto.csv, history.csv, chosen.json and table3.csv, \
+written whole: a new folder appears complete in one rename; in an existing one the old set is \
+swapped for the new in one atomic exchange, other files kept. Ctrl-C stops after the current \
+generation, writes the finished generations marked \"complete\": false, and exits 130.
+
+Examples:
+  kandc optimize --pop 40 --gens 20 --out opt
+  kandc optimize --vars lca_front.y,trailing_arm.x --bounds 0.2:2.5 --seed 7 --out opt"
+)]
 pub(crate) struct Args {
     /// Vehicle file (default: the embedded reference sedan).
     #[arg(long, value_name = "FILE")]
@@ -45,13 +54,14 @@ pub(crate) struct Args {
     /// influential ones by the sensitivity analysis).
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     pub(crate) vars: Option<Vec<String>>,
-    /// How many of the most influential stiffnesses to scale when `--vars` is not given.
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_SELECTED)]
+    /// How many of the most influential stiffnesses to scale when `--vars` is not given, 1 to
+    /// 100 (beyond the vehicle's count, all of them).
+    #[arg(long, value_name = "N", value_parser = limits::select, default_value_t = DEFAULT_SELECTED)]
     pub(crate) select: usize,
     /// Budget, seed, bounds and compliance limit of the optimisation.
     #[command(flatten)]
     pub(crate) optimisation: OptimisationArgs,
-    /// Folder to write into (created if missing).
+    /// Folder to write into (created if missing; an existing folder's other files are kept).
     #[arg(long, value_name = "DIR")]
     pub(crate) out: PathBuf,
 }
@@ -70,6 +80,8 @@ pub(crate) struct Chosen<'a> {
     generations_run: usize,
     evaluations: usize,
     stopped_early: bool,
+    complete: bool,
+    stop_reason: &'static str,
 }
 
 impl<'a> Chosen<'a> {
@@ -87,26 +99,25 @@ impl<'a> Chosen<'a> {
             generations_run: r.generations_run,
             evaluations: r.evaluations,
             stopped_early: r.stopped_early,
+            complete: !r.stopped_early,
+            stop_reason: stop_reason(r.stopped_early),
         }
     }
 }
 
-/// A Ctrl-C flag, set by the handler (installed once per process).
-pub(crate) fn interrupt_flag() -> Arc<AtomicBool> {
-    let flag = Arc::new(AtomicBool::new(false));
-    let f = flag.clone();
-    // If a handler is already installed (cannot happen in one command run), Ctrl-C keeps its
-    // default behaviour, which is still safe: files are only written after the run.
-    let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
-    flag
+/// Why a run stopped, as the JSON outputs say it.
+pub(crate) fn stop_reason(stopped_early: bool) -> &'static str {
+    if stopped_early {
+        "interrupted (Ctrl-C): the generations finished before it"
+    } else {
+        "the generation budget"
+    }
 }
 
 /// A progress callback: an indicatif bar on a terminal (standard error), nothing otherwise;
-/// stops the run when `stop` is set.
-pub(crate) fn progress_callback(
-    generations: usize,
-    stop: Arc<AtomicBool>,
-) -> impl FnMut(&Progress) -> Control {
+/// stops the run at this generation's end once Ctrl-C is pressed ([`interrupt`]).
+pub(crate) fn progress_callback(generations: usize) -> impl FnMut(&Progress) -> Control {
+    interrupt::stop_at_generation();
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(generations as u64);
         if let Ok(style) = indicatif::ProgressStyle::with_template(
@@ -127,7 +138,7 @@ pub(crate) fn progress_callback(
                 b.finish_and_clear();
             }
         }
-        if stop.load(Ordering::SeqCst) {
+        if interrupt::interrupted_at(p.generation) {
             if let Some(b) = &bar {
                 b.abandon_with_message("interrupted: keeping the finished generations");
             }
@@ -138,38 +149,33 @@ pub(crate) fn progress_callback(
     }
 }
 
-fn write_all(dir: &Path, vehicle: &str, r: &OptimisationResult) -> anyhow::Result<()> {
-    let mut chosen = serde_json::to_string_pretty(&Chosen::new(vehicle, r))?;
-    chosen.push('\n');
-    let (pareto, history, table3) = (pareto_csv(r), history_csv(r), r.comparison.to_csv());
-    write_files(
-        dir,
-        &[
-            ("pareto.csv", pareto.as_bytes()),
-            ("history.csv", history.as_bytes()),
-            ("chosen.json", chosen.as_bytes()),
-            ("table3.csv", table3.as_bytes()),
-        ],
-    )
+fn write_all(dir: &Path, vehicle: &str, r: &OptimisationResult) -> Result<(), Failure> {
+    let chosen = to_json("chosen.json", &Chosen::new(vehicle, r))?;
+    let files: [OutFile; 4] = [
+        ("pareto.csv".to_owned(), pareto_csv(r).into_bytes()),
+        ("history.csv".to_owned(), history_csv(r).into_bytes()),
+        ("chosen.json".to_owned(), chosen.into_bytes()),
+        ("table3.csv".to_owned(), r.comparison.to_csv().into_bytes()),
+    ];
+    write_folder(dir, &files)
 }
 
 /// Run `kandc optimize`.
 pub(crate) fn run(args: &Args) -> CmdResult {
-    let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
+    check_folder_target(&args.out)?;
     let settings = StudySettings {
-        optimisation: args.optimisation.settings(),
+        optimisation: args.optimisation.checked_settings()?,
         n_selected: args.select,
         vars: args.vars.clone(),
     };
-    settings.optimisation.validate().map_err(Failure::input)?;
+    let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
     let chain = vehicle_chain(&text).map_err(study_failure)?;
     let table = sensitivity(&chain).map_err(study_failure)?;
     let vars = select_vars(chain.stiffnesses(), &table, &settings).map_err(study_failure)?;
-    let stop = interrupt_flag();
-    let mut progress = progress_callback(args.optimisation.gens, stop);
+    let mut progress = progress_callback(args.optimisation.gens);
     let r =
         optimise(&chain, &vars, &settings.optimisation, &mut progress).map_err(study_failure)?;
-    write_all(&args.out, &chain.resolved.vehicle.name, &r).map_err(Failure::compute)?;
+    write_all(&args.out, &chain.resolved.vehicle.name, &r)?;
     if let Some(note) = r
         .compliance_factors
         .original_note(r.settings.max_compliance_factor)
@@ -177,11 +183,12 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         eprintln!("{note}");
     }
     if r.stopped_early {
-        eprintln!(
-            "interrupted after generation {}: wrote the finished generations to {}",
+        return Err(Failure::Interrupted(format!(
+            "stopped after {} of {} generations; wrote them to {}, marked \"complete\": false",
             r.generations_run,
+            args.optimisation.gens,
             args.out.display()
-        );
+        )));
     }
     Ok(())
 }

@@ -18,7 +18,8 @@ use kandc_study::{StudyError, vehicle_chain};
 use serde::Serialize;
 
 use crate::failure::{CmdResult, Failure};
-use crate::output::emit;
+use crate::limits;
+use crate::output::{check_csv, check_file_target, emit, to_json};
 use crate::vehicle_source::vehicle_text;
 
 /// Output format.
@@ -32,6 +33,9 @@ pub(crate) enum Format {
 
 /// Options of `kandc sensitivity`.
 #[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:
+  kandc sensitivity
+  kandc sensitivity --vehicle my_car.toml --select 8 --format json --out sensitivity.json")]
 pub(crate) struct Args {
     /// Vehicle file (default: the embedded reference sedan).
     #[arg(long, value_name = "FILE")]
@@ -39,8 +43,9 @@ pub(crate) struct Args {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub(crate) format: Format,
-    /// How many of the most influential stiffnesses to mark as selected.
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_SELECTED)]
+    /// How many of the most influential stiffnesses to mark as selected, 1 to 100 (beyond the
+    /// vehicle's count, all of them).
+    #[arg(long, value_name = "N", value_parser = limits::select, default_value_t = DEFAULT_SELECTED)]
     pub(crate) select: usize,
     /// Write to this file (atomically) instead of standard output.
     #[arg(long, value_name = "FILE")]
@@ -67,12 +72,19 @@ pub(crate) fn study_failure(e: StudyError) -> Failure {
 
 /// Run `kandc sensitivity`.
 pub(crate) fn run(args: &Args) -> CmdResult {
+    if let Some(out) = &args.out {
+        check_file_target(out)?;
+    }
     let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
     let chain = vehicle_chain(&text).map_err(study_failure)?;
     let table = sensitivity(&chain).map_err(study_failure)?;
     let selected = table.most_influential(args.select);
     let out = match args.format {
-        Format::Csv => table2_csv(&table, &selected),
+        Format::Csv => {
+            let csv = table2_csv(&table, &selected);
+            check_csv("sensitivity", &csv)?;
+            csv
+        }
         Format::Json => {
             let report = Report {
                 vehicle: &chain.resolved.vehicle.name,
@@ -83,10 +95,8 @@ pub(crate) fn run(args: &Args) -> CmdResult {
                     .collect(),
                 rows: &table.rows,
             };
-            let mut s = serde_json::to_string_pretty(&report).map_err(Failure::compute)?;
-            s.push('\n');
-            s
+            to_json("sensitivity", &report)?
         }
     };
-    emit(args.out.as_deref(), &out).map_err(Failure::compute)
+    emit(args.out.as_deref(), &out)
 }

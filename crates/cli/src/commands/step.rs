@@ -13,8 +13,11 @@ use std::path::PathBuf;
 use kandc_handling3dof::StateSpace;
 use kandc_handling3dof::sim::{StepSettings, step_steer};
 
-use super::frf::{KC_NOTE, VehicleAtSpeed, to_csv};
+use serde::Serialize;
+
+use super::frf::{VehicleAtSpeed, kc_note};
 use crate::failure::{CmdResult, Failure};
+use crate::output::{check_folder_target, emit, to_csv, to_json, write_folder};
 
 /// Which part of the result goes to standard output.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -27,12 +30,16 @@ pub(crate) enum Section {
 
 /// Options of `kandc step`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = KC_NOTE)]
+#[command(after_help = concat!(kc_note!(), "
+
+Examples:
+  kandc step --speed 100 --amplitude-deg 20 --section values
+  kandc step --amplitude-deg -30 --duration 10 --out step_results"))]
 pub(crate) struct Args {
     /// The vehicle and its test speed.
     #[command(flatten)]
     pub(crate) vehicle: VehicleAtSpeed,
-    /// Final steering-wheel angle, deg (positive: left).
+    /// Final steering-wheel angle, deg (positive: left; 0 < |angle| <= 720 deg).
     #[arg(
         long,
         value_name = "DEG",
@@ -40,7 +47,7 @@ pub(crate) struct Args {
         allow_hyphen_values = true
     )]
     pub(crate) amplitude_deg: f64,
-    /// Duration of the 0-100 % steering ramp, s.
+    /// Duration of the 0-100 % steering ramp, s (0 < ramp time <= 5 s).
     #[arg(
         long,
         value_name = "S",
@@ -48,7 +55,7 @@ pub(crate) struct Args {
         allow_hyphen_values = true
     )]
     pub(crate) ramp_time: f64,
-    /// Time simulated after the 50 % point, s.
+    /// Time simulated after the 50 % point, s (1 <= duration <= 600 s).
     #[arg(
         long,
         value_name = "S",
@@ -56,12 +63,21 @@ pub(crate) struct Args {
         allow_hyphen_values = true
     )]
     pub(crate) duration: f64,
-    /// Write `step_time.csv` and `step_values.json` into this folder instead.
+    /// Write `step_time.csv` and `step_values.json` into this folder instead (created if
+    /// missing; an existing folder's other files are kept; written whole, see `kandc study
+    /// --help`).
     #[arg(long, value_name = "DIR")]
     pub(crate) out: Option<PathBuf>,
     /// What to print when no --out is given.
     #[arg(long, value_enum, default_value_t = Section::Time)]
     pub(crate) section: Section,
+}
+
+/// The characteristic values as they are checked for finiteness.
+#[derive(Serialize)]
+struct Values<'a, T: Serialize> {
+    yaw_rate: &'a T,
+    lat_acc: &'a T,
 }
 
 /// Run `kandc step`.
@@ -90,6 +106,9 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             "1 <= duration <= 600 s",
         ));
     }
+    if let Some(dir) = &args.out {
+        check_folder_target(dir)?;
+    }
     let setup = args.vehicle.load()?;
     let ss = StateSpace::new(&setup.params).map_err(Failure::compute)?;
     let settings = StepSettings {
@@ -99,26 +118,33 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         ..StepSettings::default()
     };
     let res = step_steer(&ss, &settings).map_err(Failure::compute)?;
-    let values = serde_json::json!({ "yaw_rate": res.yaw_rate, "lat_acc": res.lat_acc });
-    let values_json = format!(
-        "{}\n",
-        serde_json::to_string_pretty(&values).map_err(Failure::compute)?
-    );
+    // The values are checked as they are (a JSON value would already hold `null` for a
+    // non-finite number), then written as before: keys in alphabetical order.
+    to_json(
+        "step_values.json",
+        &Values {
+            yaw_rate: &res.yaw_rate,
+            lat_acc: &res.lat_acc,
+        },
+    )?;
+    let values_json = to_json(
+        "step_values.json",
+        &serde_json::json!({ "yaw_rate": res.yaw_rate, "lat_acc": res.lat_acc }),
+    )?;
     if let Some(dir) = &args.out {
-        let time_csv = to_csv(&res.rows).map_err(Failure::compute)?;
-        crate::output::write_files(
+        let time_csv = to_csv("step_time.csv", &res.rows)?;
+        write_folder(
             dir,
             &[
-                ("step_time.csv", time_csv.as_bytes()),
-                ("step_values.json", values_json.as_bytes()),
+                ("step_time.csv".to_owned(), time_csv.into_bytes()),
+                ("step_values.json".to_owned(), values_json.into_bytes()),
             ],
         )
-        .map_err(Failure::compute)
     } else {
         let text = match args.section {
-            Section::Time => to_csv(&res.rows).map_err(Failure::compute)?,
+            Section::Time => to_csv("step", &res.rows)?,
             Section::Values => values_json,
         };
-        crate::output::emit(None, &text).map_err(Failure::compute)
+        emit(None, &text)
     }
 }

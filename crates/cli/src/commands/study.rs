@@ -7,35 +7,46 @@
 //! `table3.csv`, `pareto.csv`, `history.csv`, `study.json` and `report.html` (self-contained:
 //! figures inline, both tables, the vehicle's data, the settings and seed).
 //!
-//! Whole or not at all: everything is computed first. A folder that does not exist yet is
-//! written as a temporary folder beside it and renamed into place in one step. Into a folder
-//! that exists, the files are written one by one, each atomically (a temporary file, then
-//! renamed over any old one); other files in it are left alone. Nothing of the user's is ever
-//! deleted. `--out` naming an existing file (not a folder) is bad input (exit 2).
+//! Whole or not at all: everything is computed first, then written as one set
+//! (`crate::output`: a new folder appears complete in one rename; an existing folder is
+//! swapped for the new set in one atomic exchange, its other files kept). `--out` naming an
+//! existing file (not a folder) is bad input (exit 2). Ctrl-C stops the optimisation after
+//! the current generation: everything is written from the generations finished, `study.json`
+//! starts with `"complete": false` and the stop reason, and the exit code is 130.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use anyhow::Context;
 use kandc_study::figures::{FigureContext, FigureError};
 use kandc_study::render::OutputFile;
 use kandc_study::study::{StudySettings, full_study_files, run_study_toml};
 
-use super::optimize::{interrupt_flag, progress_callback};
+use super::optimize::{progress_callback, stop_reason};
 use super::sensitivity::study_failure;
 use crate::failure::{CmdResult, Failure};
 use crate::optimisation_args::OptimisationArgs;
-use crate::output::{emit, write_atomic};
+use crate::output::{OutFile, check_folder_target, emit, write_folder};
 use crate::vehicle_source::vehicle_text;
 
 /// Options of `kandc study`.
 #[derive(Debug, clap::Args)]
+#[command(
+    after_help = "Output: --out DIR gets every figure (SVG and CSV), vehicle.json, table2.csv, \
+table3.csv, pareto.csv, history.csv, study.json and report.html, written whole: a new folder \
+appears complete in one rename; in an existing one the old set is swapped for the new in one \
+atomic exchange, other files kept. Temporary folders of killed runs (.kandc-tmp-<pid>-...) are \
+removed by the next run. Ctrl-C stops after the current generation, writes the results of the \
+finished generations marked \"complete\": false in study.json, and exits 130.
+
+Examples:
+  kandc study --out results
+  kandc study --vehicle my_car.toml --pop 40 --gens 20 --seed 3 --out results"
+)]
 pub(crate) struct Args {
     /// Vehicle file (TOML); default: the embedded reference vehicle.
     #[arg(long, value_name = "FILE")]
     pub(crate) vehicle: Option<PathBuf>,
-    /// Folder to write into (created if missing; files in an existing one are replaced one by
-    /// one, whole).
+    /// Folder to write into (created if missing; an existing folder's other files are kept).
     #[arg(long, value_name = "DIR")]
     pub(crate) out: PathBuf,
     /// Budget, seed, bounds and compliance limit of the optimisation.
@@ -45,20 +56,13 @@ pub(crate) struct Args {
 
 /// Run `kandc study`.
 pub(crate) fn run(args: &Args) -> CmdResult {
-    if args.out.exists() && !args.out.is_dir() {
-        return Err(Failure::input(anyhow::anyhow!(
-            "--out {} exists and is not a folder",
-            args.out.display()
-        )));
-    }
-    let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
+    check_folder_target(&args.out)?;
     let settings = StudySettings {
-        optimisation: args.optimisation.settings(),
+        optimisation: args.optimisation.checked_settings()?,
         ..StudySettings::default()
     };
-    settings.optimisation.validate().map_err(Failure::input)?;
-    let stop = interrupt_flag();
-    let mut progress = progress_callback(args.optimisation.gens, stop);
+    let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
+    let mut progress = progress_callback(args.optimisation.gens);
     let result = run_study_toml(&text, &settings, &mut progress).map_err(study_failure)?;
     let o = &result.optimisation;
     if let Some(note) = o
@@ -67,58 +71,60 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     {
         eprintln!("{note}");
     }
-    if result.optimisation.stopped_early {
-        eprintln!(
-            "interrupted after generation {}: writing the finished generations",
-            result.optimisation.generations_run
-        );
-    }
     let ctx = FigureContext::with_vehicle(text);
     let files = full_study_files(&ctx, &result).map_err(|e| match e {
         FigureError::Vehicle { .. } => Failure::input(e),
         other => Failure::compute(other),
     })?;
-    write_files(&args.out, &files).map_err(Failure::compute)?;
+    let stopped_early = result.optimisation.stopped_early;
+    write_files(&args.out, &files, stopped_early)?;
+    if stopped_early {
+        return Err(Failure::Interrupted(format!(
+            "stopped after {} of {} generations; wrote the study of them to {}, marked \"complete\": false in study.json",
+            result.optimisation.generations_run,
+            args.optimisation.gens,
+            args.out.display()
+        )));
+    }
     Ok(())
 }
 
-/// Write `files` into `dir` whole or not at all (module doc), then list them.
-fn write_files(dir: &Path, files: &[OutputFile]) -> anyhow::Result<()> {
-    if dir.is_dir() {
-        for file in files {
-            write_atomic(&dir.join(&file.name), file.contents.as_bytes())?;
-        }
-    } else {
-        let parent = match dir.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        std::fs::create_dir_all(&parent)
-            .with_context(|| format!("cannot create {}", parent.display()))?;
-        let tmp = tempfile::Builder::new()
-            .prefix(".kandc-study-")
-            .tempdir_in(&parent)
-            .with_context(|| format!("cannot create a temporary folder in {}", parent.display()))?;
-        for file in files {
-            let path = tmp.path().join(&file.name);
-            std::fs::write(&path, file.contents.as_bytes())
-                .with_context(|| format!("cannot write {}", path.display()))?;
-        }
-        // One rename puts the complete folder in place; on failure the temporary folder (ours)
-        // is removed when `tmp` is dropped.
-        std::fs::rename(tmp.path(), dir)
-            .with_context(|| format!("cannot move the results into {}", dir.display()))?;
-        // The folder now lives at `dir`: keep it (do not let `tmp` delete it).
-        let _ = tmp.keep();
+/// `study.json` with `"complete"` and `"stop_reason"` first (the rest as the study crate
+/// writes it: a pretty-printed object, two-space indent).
+fn mark_completion(json: &str, stopped_early: bool) -> String {
+    let head = format!(
+        "{{\n  \"complete\": {},\n  \"stop_reason\": {},\n",
+        !stopped_early,
+        serde_json::Value::from(stop_reason(stopped_early))
+    );
+    match json.strip_prefix("{\n") {
+        Some(rest) => head + rest,
+        None => json.to_owned(),
     }
+}
+
+/// Write `files` into `dir` whole or not at all (module doc), then list them.
+fn write_files(dir: &Path, files: &[OutputFile], stopped_early: bool) -> CmdResult {
+    let set: Vec<OutFile> = files
+        .iter()
+        .map(|f| {
+            let contents = if f.name == "study.json" {
+                mark_completion(&f.contents, stopped_early)
+            } else {
+                f.contents.clone()
+            };
+            (f.name.clone(), contents.into_bytes())
+        })
+        .collect();
+    write_folder(dir, &set)?;
     let mut listing = String::new();
-    for file in files {
+    for (name, contents) in &set {
         // Writing into a String cannot fail.
         let _ = writeln!(
             listing,
             "wrote {} ({} bytes)",
-            dir.join(&file.name).display(),
-            file.contents.len()
+            dir.join(name).display(),
+            contents.len()
         );
     }
     emit(None, &listing)

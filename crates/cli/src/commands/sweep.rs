@@ -15,8 +15,9 @@ use kandc_handling3dof::estimate::{estimate_rows, h1_estimate};
 use kandc_handling3dof::sim::{SweepSettings, simulate_sweep};
 use kandc_handling3dof::{StateSpace, TransferFunctions};
 
-use super::frf::{KC_NOTE, VehicleAtSpeed, to_csv};
+use super::frf::{VehicleAtSpeed, kc_note};
 use crate::failure::{CmdResult, Failure};
+use crate::output::{check_folder_target, emit, to_csv, write_folder};
 
 /// Which part of the result goes to standard output.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -29,12 +30,16 @@ pub(crate) enum Section {
 
 /// Options of `kandc sweep`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = KC_NOTE)]
+#[command(after_help = concat!(kc_note!(), "
+
+Examples:
+  kandc sweep --speed 100 --amplitude-deg 20
+  kandc sweep --sweep-time 60 --out sweep_results"))]
 pub(crate) struct Args {
     /// The vehicle and its test speed.
     #[command(flatten)]
     pub(crate) vehicle: VehicleAtSpeed,
-    /// Steering-wheel amplitude, deg.
+    /// Steering-wheel amplitude, deg (0 < amplitude <= 720 deg).
     #[arg(
         long,
         value_name = "DEG",
@@ -42,7 +47,8 @@ pub(crate) struct Args {
         allow_hyphen_values = true
     )]
     pub(crate) amplitude_deg: f64,
-    /// Duration of the chirp, s (41 s of straight running are added before and after).
+    /// Duration of the chirp, s (10 <= duration <= 3600 s; 41 s of straight running are added
+    /// before and after).
     #[arg(
         long,
         value_name = "S",
@@ -50,7 +56,9 @@ pub(crate) struct Args {
         allow_hyphen_values = true
     )]
     pub(crate) sweep_time: f64,
-    /// Write `sweep_time.csv` and `sweep_response.csv` into this folder instead.
+    /// Write `sweep_time.csv` and `sweep_response.csv` into this folder instead (created if
+    /// missing; an existing folder's other files are kept; written whole, see `kandc study
+    /// --help`).
     #[arg(long, value_name = "DIR")]
     pub(crate) out: Option<PathBuf>,
     /// What to print when no --out is given.
@@ -75,6 +83,9 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             "10 <= duration <= 3600 s",
         ));
     }
+    if let Some(dir) = &args.out {
+        check_folder_target(dir)?;
+    }
     let setup = args.vehicle.load()?;
     let ss = StateSpace::new(&setup.params).map_err(Failure::compute)?;
     let settings = SweepSettings {
@@ -95,22 +106,21 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     let tfs = TransferFunctions::from_state_space(&ss);
     tfs.check_stable().map_err(Failure::compute)?;
     let response = estimate_rows(&est, &tfs).map_err(Failure::compute)?;
-    let response_csv = to_csv(&response).map_err(Failure::compute)?;
+    let response_csv = to_csv("sweep_response.csv", &response)?;
     if let Some(dir) = &args.out {
-        let time_csv = to_csv(&rec.rows()).map_err(Failure::compute)?;
-        crate::output::write_files(
+        let time_csv = to_csv("sweep_time.csv", &rec.rows())?;
+        write_folder(
             dir,
             &[
-                ("sweep_time.csv", time_csv.as_bytes()),
-                ("sweep_response.csv", response_csv.as_bytes()),
+                ("sweep_time.csv".to_owned(), time_csv.into_bytes()),
+                ("sweep_response.csv".to_owned(), response_csv.into_bytes()),
             ],
         )
-        .map_err(Failure::compute)
     } else {
         let text = match args.section {
             Section::Response => response_csv,
-            Section::Time => to_csv(&rec.rows()).map_err(Failure::compute)?,
+            Section::Time => to_csv("sweep", &rec.rows())?,
         };
-        crate::output::emit(None, &text).map_err(Failure::compute)
+        emit(None, &text)
     }
 }

@@ -30,6 +30,9 @@ pub(crate) enum ShowFormat {
 
 /// Options of `kandc vehicle show`.
 #[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:
+  kandc vehicle show
+  kandc vehicle show --vehicle my_car.toml --format json")]
 pub(crate) struct ShowArgs {
     /// Vehicle file (default: the embedded reference sedan).
     #[arg(long, value_name = "FILE")]
@@ -41,6 +44,9 @@ pub(crate) struct ShowArgs {
 
 /// Options of `kandc vehicle check`.
 #[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:
+  kandc vehicle default > my_car.toml
+  kandc vehicle check my_car.toml")]
 pub(crate) struct CheckArgs {
     /// The vehicle file to validate.
     #[arg(value_name = "FILE")]
@@ -52,7 +58,6 @@ pub(crate) fn run(cmd: VehicleCommand) -> CmdResult {
     match cmd {
         VehicleCommand::Default => {
             crate::output::emit(None, crate::vehicle_source::DEFAULT_VEHICLE_TOML)
-                .map_err(Failure::compute)
         }
         VehicleCommand::Show(args) => show(&args),
         VehicleCommand::Check(args) => check(&args.file),
@@ -76,14 +81,10 @@ fn load(path: Option<&Path>) -> Result<ResolvedVehicle, Failure> {
 fn show(args: &ShowArgs) -> CmdResult {
     let resolved = load(args.vehicle.as_deref())?;
     let text = match args.format {
-        ShowFormat::Json => {
-            let mut s = serde_json::to_string_pretty(&resolved).map_err(Failure::compute)?;
-            s.push('\n');
-            s
-        }
+        ShowFormat::Json => crate::output::to_json("vehicle show", &resolved)?,
         ShowFormat::Toml => toml_summary(&resolved).map_err(Failure::compute)?,
     };
-    crate::output::emit(None, &text).map_err(Failure::compute)
+    crate::output::emit(None, &text)
 }
 
 /// The resolved vehicle as TOML, the derived values first so that a reader sees them at once.
@@ -127,5 +128,5 @@ fn toml_summary(r: &ResolvedVehicle) -> anyhow::Result<String> {
 
 fn check(path: &Path) -> CmdResult {
     let resolved = load(Some(path))?;
-    crate::output::emit(None, &format!("ok: {}\n", resolved.vehicle.name)).map_err(Failure::compute)
+    crate::output::emit(None, &format!("ok: {}\n", resolved.vehicle.name))
 }

@@ -159,7 +159,9 @@ fn a_bad_range_or_compliance_limit_is_bad_input_and_writes_nothing() {
             let what = format!("{cmd} {option} {bad}");
             assert_eq!(out.status.code(), Some(2), "{what}");
             let err = String::from_utf8_lossy(&out.stderr);
-            assert!(err.contains(bad) && err.contains(why), "{what}: {err}");
+            // A value that is not a number is shown in words, never as "NaN".
+            let shown = if bad == "NaN" { "not a number" } else { bad };
+            assert!(err.contains(shown) && err.contains(why), "{what}: {err}");
             if option == "--bounds" {
                 assert!(err.contains("--bounds"), "{what}: {err}");
             }

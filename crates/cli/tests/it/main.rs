@@ -7,7 +7,9 @@ use std::process::{Command, Output};
 mod bounds;
 mod bushing;
 mod handling;
+mod kill;
 mod moea;
+mod reliability;
 mod study;
 mod vehicle;
 

@@ -313,4 +313,28 @@ fn bad_settings_and_values_are_typed_errors() {
         optimize(&zdt_bad, &one_obj).unwrap_err(),
         Error::NoVariables
     );
+    // The size limits, refused before anything is allocated: population, generations and
+    // the evaluation budget (10 000 x 1 000 = 10^7 is the largest; one generation more is not).
+    let refused = |c: &Config| match optimize(&zdt, c) {
+        Err(Error::InvalidParameter { name, .. }) => name,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(
+        refused(&config(kandc_moea::MAX_POPULATION_SIZE + 1, 1, 0)),
+        "population_size"
+    );
+    assert_eq!(
+        refused(&config(10, kandc_moea::MAX_GENERATIONS + 1, 0)),
+        "termination.max_generations"
+    );
+    assert_eq!(refused(&config(10_000, 1_001, 0)), "termination");
+    let evals = Config {
+        termination: Termination {
+            max_evaluations: Some(kandc_moea::MAX_EVALUATIONS + 1),
+            ..Termination::default()
+        },
+        ..config(10, 1, 0)
+    };
+    assert_eq!(refused(&evals), "termination");
+    assert!(config(10_000, 1_000, 0).validate().is_ok());
 }

@@ -11,6 +11,9 @@
 //! readable and make them independent of last-bit libm differences between machines. Text
 //! fields are quoted (RFC 4180) when they hold a comma, a quote or a line break. Lines end in
 //! `\n`, including the last.
+//!
+//! [`csv_text`] is the one CSV writer of the crate (figures, Tables 2 and 3, the optimisation's
+//! front and history), through the `csv` crate.
 
 use super::model::{Figure, Panel, round_sig};
 
@@ -23,67 +26,72 @@ pub const CSV_HEADER: &str = "panel,series,x,x_unit,y,y_unit";
 /// The figure's data as CSV (see the module docs of [`crate::figures`] for the columns).
 #[must_use]
 pub fn to_csv(figure: &Figure) -> String {
-    let mut out = String::with_capacity(4096);
-    out.push_str(CSV_HEADER);
-    out.push('\n');
+    let mut rows: Vec<[String; 6]> = Vec::with_capacity(256);
     for panel in &figure.panels {
         match panel {
             Panel::Chart(chart) => {
                 for series in &chart.series {
                     for &(x, y) in &series.points {
-                        push_row(
-                            &mut out,
-                            [
-                                &field(&chart.title),
-                                &field(&series.name),
-                                &format_number(x),
-                                &field(&chart.x.unit),
-                                &format_number(y),
-                                &field(&chart.y.unit),
-                            ],
-                        );
+                        rows.push([
+                            chart.title.clone(),
+                            series.name.clone(),
+                            format_number(x),
+                            chart.x.unit.clone(),
+                            format_number(y),
+                            chart.y.unit.clone(),
+                        ]);
                     }
                 }
             }
             Panel::Heatmap(map) => {
                 for (row_label, row) in map.rows.iter().zip(&map.values) {
                     for (col_label, &v) in map.columns.iter().zip(row) {
-                        push_row(
-                            &mut out,
-                            [
-                                &field(&map.title),
-                                &field(row_label),
-                                &field(col_label),
-                                "",
-                                &format_number(v),
-                                &field(&map.value.unit),
-                            ],
-                        );
+                        rows.push([
+                            map.title.clone(),
+                            row_label.clone(),
+                            col_label.clone(),
+                            String::new(),
+                            format_number(v),
+                            map.value.unit.clone(),
+                        ]);
                     }
                 }
             }
         }
     }
-    out
+    let header = CSV_HEADER.split(',').map(str::to_owned);
+    csv_text(std::iter::once(header.collect::<Vec<_>>()).chain(rows.into_iter().map(Vec::from)))
 }
 
-fn push_row(out: &mut String, cells: [&str; 6]) {
-    for (idx, cell) in cells.iter().enumerate() {
-        if idx > 0 {
-            out.push(',');
+/// Records (the header first) as CSV text through the `csv` crate: fields quoted (RFC 4180)
+/// only when they hold a comma, a quote or a line break, lines ending in `\n`, records of any
+/// length. In memory only.
+#[must_use]
+pub fn csv_text<R, F>(records: R) -> String
+where
+    R: IntoIterator,
+    R::Item: IntoIterator<Item = F>,
+    F: AsRef<str>,
+{
+    /// A text field as the bytes the csv crate writes.
+    struct Field<F>(F);
+    impl<F: AsRef<str>> AsRef<[u8]> for Field<F> {
+        fn as_ref(&self) -> &[u8] {
+            self.0.as_ref().as_bytes()
         }
-        out.push_str(cell);
     }
-    out.push('\n');
-}
-
-/// A text field, quoted when it holds a comma, a quote or a line break (RFC 4180).
-fn field(text: &str) -> String {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_owned()
+    let mut w = ::csv::WriterBuilder::new()
+        .flexible(true)
+        .from_writer(Vec::new());
+    for record in records {
+        // Reason: writing into a Vec cannot fail, and `flexible` allows any record length,
+        // so the csv crate has no error to report here.
+        w.write_record(record.into_iter().map(Field))
+            .expect("a CSV record is written into memory");
     }
+    let bytes = w.into_inner().expect("a CSV in memory is flushed");
+    // Reason: every field is UTF-8 text and the csv crate adds only ASCII.
+    String::from_utf8(bytes).expect("CSV of UTF-8 fields is UTF-8")
 }
 
 /// A number as written in figure CSVs: 6 significant figures, shortest decimal, no `-0`.
@@ -106,6 +114,16 @@ mod tests {
         assert_eq!(format_number(0.1 + 0.2), "0.3");
         assert_eq!(format_number(-2.5e-5), "-0.000025");
         assert_eq!(format_number(1.5e7), "15000000");
+    }
+
+    #[test]
+    fn fields_are_quoted_only_where_needed() {
+        // RFC 4180: a field with a comma, a quote or a line break is quoted, a quote doubled.
+        let text = csv_text([
+            vec!["a", "b, c", "say \"hi\"", ""],
+            vec!["x\ny", "1", "-2.5", "z"],
+        ]);
+        assert_eq!(text, "a,\"b, c\",\"say \"\"hi\"\"\",\n\"x\ny\",1,-2.5,z\n");
     }
 
     #[test]
