@@ -111,7 +111,7 @@ fn bad_values_exit_2_with_a_clear_message() {
         ),
         (
             &["0.012", "0.03", "0.06", "nan"],
-            "--shear-modulus NaN Pa is not allowed",
+            "--shear-modulus not a number Pa is not allowed",
         ),
         (
             &["0.012", "0.012000001", "0.06", "0.9e6"],

@@ -185,8 +185,10 @@ fn an_option_value_out_of_range_is_bad_input_naming_option_value_and_range() {
         let what = format!("kandc {cmd} {option} {value}");
         assert_eq!(out.status.code(), Some(2), "{what}");
         let err = String::from_utf8_lossy(&out.stderr);
+        // A value that is not a number is shown in words, never as "NaN".
+        let shown = if value == "NaN" { "not a number" } else { value };
         assert!(
-            err.contains(&format!("{option} {value} is not allowed")) && err.contains(range),
+            err.contains(&format!("{option} {shown} is not allowed")) && err.contains(range),
             "{what}: {err}"
         );
         assert!(!out_dir.exists(), "{what} wrote {o}");

@@ -90,9 +90,9 @@ const CASES: &[Case] = &[
         words: &["--bounds", "lower_bound"],
     },
     Case {
-        args: &["study", "--bounds", "0.2:1e300", "--out", "{out}"],
+        args: &["study", "--bounds", "0.2:-1e300", "--out", "{out}"],
         code: 2,
-        words: &["--bounds"],
+        words: &["--bounds", "upper_bound", "-1.000000e300"],
     },
     // Counts: refused above their documented limits, the same in every command.
     Case {
@@ -311,8 +311,12 @@ fn bad_command_lines_are_named_and_write_nothing() {
         for w in case.words {
             assert!(err.contains(w), "{what}: no {w:?} in {err}");
         }
+        // No number shown as "NaN" or in full (the user's own text, which clap repeats, aside).
+        let shown = args
+            .iter()
+            .fold(err.to_string(), |e, a| e.replace(a.as_str(), ""));
         assert!(
-            !err.contains("NaN") && !has_long_number(&err),
+            !shown.contains("NaN") && !has_long_number(&shown),
             "{what}: {err}"
         );
         assert!(
