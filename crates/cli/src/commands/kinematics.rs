@@ -171,11 +171,17 @@ fn csv(rows: &[Row]) -> Result<String, Failure> {
     csv_records("kinematics", std::iter::once(header).chain(body))
 }
 
-/// A kinematics failure: a travel the linkage cannot reach is bad input (exit 2), anything
-/// else (a singular position, no convergence) a failed computation (exit 1).
+/// A kinematics failure: a travel the linkage cannot reach is bad input of `--travel` (exit
+/// 2, the travel in mm as the option takes it), anything else (a singular position, no
+/// convergence) a failed computation (exit 1).
 fn failure(e: kandc_kinematics::KinematicsError) -> Failure {
     match e {
-        kandc_kinematics::KinematicsError::Unreachable { .. } => Failure::input(e),
+        kandc_kinematics::KinematicsError::Unreachable { travel_m, cause } => {
+            Failure::input(anyhow::anyhow!(
+                "--travel: the linkage cannot reach a wheel travel of {} mm: {cause}",
+                crate::failure::show(travel_m * 1e3)
+            ))
+        }
         _ => Failure::compute(e),
     }
 }

@@ -178,7 +178,12 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             solve(&Zdt { kind, n_vars }, &config)?
         }
     };
-    let front = front_csv(&outcome)?;
+    write_outcome(args, &outcome)
+}
+
+/// Write the front (and with `--out` the history and `run.json`); Ctrl-C is reported after.
+fn write_outcome(args: &Args, outcome: &Outcome) -> CmdResult {
+    let front = front_csv(outcome)?;
     let interrupted = outcome.stop_reason == StopReason::Observer;
     match &args.out {
         None => emit(None, &front)?,
@@ -197,10 +202,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             };
             let files = [
                 ("front.csv".to_owned(), front.into_bytes()),
-                (
-                    "history.csv".to_owned(),
-                    history_csv(&outcome)?.into_bytes(),
-                ),
+                ("history.csv".to_owned(), history_csv(outcome)?.into_bytes()),
                 (
                     "run.json".to_owned(),
                     to_json("run.json", &info)?.into_bytes(),

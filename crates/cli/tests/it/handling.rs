@@ -186,7 +186,11 @@ fn an_option_value_out_of_range_is_bad_input_naming_option_value_and_range() {
         assert_eq!(out.status.code(), Some(2), "{what}");
         let err = String::from_utf8_lossy(&out.stderr);
         // A value that is not a number is shown in words, never as "NaN".
-        let shown = if value == "NaN" { "not a number" } else { value };
+        let shown = if value == "NaN" {
+            "not a number"
+        } else {
+            value
+        };
         assert!(
             err.contains(&format!("{option} {shown} is not allowed")) && err.contains(range),
             "{what}: {err}"

@@ -67,6 +67,11 @@ const CASES: &[Case] = &[
         words: &["--travel", "MAX -80 mm is below MIN 80 mm"],
     },
     Case {
+        args: &["kinematics", "--axle", "front", "--travel", "-400:400:5"],
+        code: 2,
+        words: &["--travel", "wheel travel of -400 mm"],
+    },
+    Case {
         args: &["compliance", "--axle", "front", "--range", "-1e6:0:1000"],
         code: 2,
         words: &["--range", "N is below the lowest allowed, -50000 N"],
