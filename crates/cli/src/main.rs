@@ -8,6 +8,7 @@
 
 mod bounds;
 mod commands;
+mod encode;
 mod failure;
 mod finite;
 mod interrupt;
