@@ -35,7 +35,7 @@ pub use bushing::{FIG04_ANGLE_MAX_DEG, FIG04_DEFLECTION_MAX_MM, fig04};
 pub use comparison::{comparison_figures, fig34, fig35, fig36, fig37, fig38, fig39, fig40, fig41};
 pub use compliance::{fig11, fig12, fig14, fig15, fig16, fig17, fig18, fig19};
 pub use context::{Budget, FigureContext, REFERENCE_VEHICLE_TOML};
-pub use csv::{CSV_HEADER, CSV_SIGNIFICANT_FIGURES, format_number, to_csv};
+pub use csv::{CSV_HEADER, CSV_SIGNIFICANT_FIGURES, csv_text, format_number, to_csv};
 pub use error::FigureError;
 pub use kinematics::{FIG08_TRAVEL_MAX_MM, fig08, fig09};
 pub use model::{Axis, Chart, Figure, Heatmap, Panel, PointClass, Series, Style, round_sig};

@@ -398,7 +398,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
             }
         }
     };
-    crate::output::emit(args.out.as_deref(), &text).map_err(Failure::compute)
+    crate::output::emit(args.out.as_deref(), &text)
 }
 
 #[cfg(test)]
