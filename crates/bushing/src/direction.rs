@@ -174,6 +174,21 @@ impl LocalStiffness {
         ]
     }
 
+    /// The stiffnesses from an array in matrix order (x, y, z, rx, ry, rz): the inverse of
+    /// [`Self::as_array`].
+    #[must_use]
+    pub const fn from_array(k: [f64; 6]) -> Self {
+        let [x, y, z, rx, ry, rz] = k;
+        LocalStiffness {
+            x_n_per_m: x,
+            y_n_per_m: y,
+            z_n_per_m: z,
+            rx_nm_per_rad: rx,
+            ry_nm_per_rad: ry,
+            rz_nm_per_rad: rz,
+        }
+    }
+
     /// Every stiffness must be finite and greater than zero (a zero stiffness would leave a
     /// free direction that belongs in a joint, not in a bushing).
     pub fn validate(&self) -> Result<(), Error> {
@@ -216,6 +231,7 @@ mod tests {
             rz_nm_per_rad: 6.0,
         };
         assert_eq!(k.as_array(), [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        assert_eq!(LocalStiffness::from_array(k.as_array()), k);
         for d in Direction::ALL {
             assert_eq!(k.get(d), k.as_array()[d.index()]);
             k.set(d, 10.0 * (d.index() as f64 + 1.0));

@@ -130,9 +130,11 @@ impl Bushing6 {
         [d.x, d.y, d.z, t.x, t.y, t.z]
     }
 
-    /// Force (N) or moment (N·m) needed to deflect the bush by `q` in direction `dir`, and its
-    /// tangent, from the table if there is one, else linear.
-    fn generalised_force(&self, dir: Direction, q: f64) -> (f64, f64) {
+    /// Force (N) or moment (N·m) needed to deflect the bush by `q` (m or rad, bush frame) in
+    /// direction `dir`, and its tangent (N/m or N·m/rad): from the table if there is one, else
+    /// `(k q, k)`. Each direction's force depends on its own deflection only.
+    #[must_use]
+    pub fn generalised_force(&self, dir: Direction, q: f64) -> (f64, f64) {
         if let Some(table) = self.curves.as_ref().and_then(|c| c.get(dir)) {
             (table.force(q), table.slope(q))
         } else {

@@ -9,7 +9,7 @@
 //! constraint multipliers' second derivatives, so that Newton converges quadratically and the
 //! linearised problem at a converged state is exact (and symmetric).
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector6};
 
 use crate::model::{Anchor, Attachment, Bushing, Constraint, Load, Model, State};
 use crate::so3::{left_jacobian_inverse, left_jacobian_inverse_transpose_derivative, log, skew};
@@ -89,7 +89,7 @@ pub fn bushing_deflection(model: &Model, state: &State, bushing: &Bushing) -> Ve
     let anchor = Anchor::body(bushing.body, bushing.at);
     let d = state.position(model, &anchor) - bushing.at;
     let theta = log(&state.rotation[bushing.body]);
-    let rt = bushing.frame.inverse();
+    let rt = bushing.frame().inverse();
     let dl = rt * d;
     let tl = rt * theta;
     Vector6::new(dl.x, dl.y, dl.z, tl.x, tl.y, tl.z)
@@ -112,7 +112,7 @@ fn add_bushing(
 ) {
     let anchor = Anchor::body(bushing.body, bushing.at);
     let e = bushing_wrench(model, state, bushing);
-    let rb = bushing.frame.matrix();
+    let rb = bushing.frame().matrix();
     let et = rb * Vector3::new(e[0], e[1], e[2]);
     let er = rb * Vector3::new(e[3], e[4], e[5]);
     let theta = log(&state.rotation[bushing.body]);
@@ -198,8 +198,8 @@ pub fn elastic_energy(model: &Model, state: &State) -> f64 {
     let mut u = 0.0;
     for b in &model.bushings {
         let x = bushing_deflection(model, state, b);
-        let k = b.effective_stiffness();
-        u += (0..6).map(|i| 0.5 * k[i] * x[i] * x[i]).sum::<f64>();
+        let k = b.element.stiffness.as_array();
+        u += (0..6).map(|i| 0.5 * b.scale[i] * k[i] * x[i] * x[i]).sum::<f64>();
     }
     for s in &model.springs {
         let (l, _) = line(model, state, &s.a, &s.b);
@@ -426,20 +426,6 @@ fn add_jacobian_row(
     }
 }
 
-/// The 6x6 global stiffness of a bushing at the bush centre, `diag(R K_t R^T, R K_r R^T)`
-/// (paper eq 44: `K_g = [R]^T K_l [R]` with the paper's `[R]` global to local).
-#[must_use]
-pub fn bushing_global_stiffness(bushing: &Bushing) -> Matrix6<f64> {
-    let rb = bushing.frame.matrix();
-    let ks = bushing.design_rates();
-    let kt = rb * Matrix3::from_diagonal(&Vector3::new(ks[0], ks[1], ks[2])) * rb.transpose();
-    let kr = rb * Matrix3::from_diagonal(&Vector3::new(ks[3], ks[4], ks[5])) * rb.transpose();
-    let mut k = Matrix6::zeros();
-    k.fixed_view_mut::<3, 3>(0, 0).copy_from(&kt);
-    k.fixed_view_mut::<3, 3>(3, 3).copy_from(&kr);
-    k
-}
-
 /// The rate of change of a bushing's local deflection `[d_l; theta_l]` along the generalised
 /// velocity `dq` at the design state (where `theta = 0`, so `J_l^-1 = I`):
 /// `dx = [R_b^T (dt + dxi x a); R_b^T dxi]`.
@@ -453,7 +439,7 @@ pub fn deflection_rate(
     let dt = Vector3::new(dq[i], dq[i + 1], dq[i + 2]);
     let dxi = Vector3::new(dq[i + 3], dq[i + 4], dq[i + 5]);
     let a = bushing.at - bodies[bushing.body].reference;
-    let rt = bushing.frame.inverse();
+    let rt = bushing.frame().inverse();
     let d = rt * (dt + dxi.cross(&a));
     let t = rt * dxi;
     Vector6::new(d.x, d.y, d.z, t.x, t.y, t.z)

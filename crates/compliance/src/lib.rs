@@ -46,7 +46,7 @@
 //! at the contact patch or the wheel centre, the contact patch is a point of the wheel carrier,
 //! the wheel does not roll), no steering input (the rack is fixed), no compliance of the body,
 //! the arms or the tie rod (rigid bodies and ideal joints). A bushing element takes
-//! `kandc_bushing` non-linear tables per direction ([`model::Bushing::curves`]), but the vehicle
+//! `kandc_bushing` non-linear tables per direction ([`model::Bushing::element`]), but the vehicle
 //! file has none, so the vehicle's bushings are linear. The static bushing
 //! loads at design are distributed by stiffness once and kept under stiffness variants (see
 //! [`suspension`]).

@@ -6,6 +6,8 @@
 //! by their design position; a body point moves as `p = c0 + t + R (p0 - c0)`, with `c0` the
 //! body's design reference point and `t` its translation. The chassis is fixed.
 
+use kandc_bushing::{Bushing6, Direction};
+use kandc_kinematics::geometry::any_perpendicular;
 use nalgebra::{Point3, Rotation3, Unit, Vector3};
 
 /// What a point or a direction is fixed to: the (fixed) chassis or a moving body (an index
@@ -57,17 +59,20 @@ pub struct Body {
 }
 
 /// A 6-DOF bushing between the chassis (outer sleeve) and a body (inner sleeve), paper eqs
-/// 42-44 and 57-59.
+/// 42-44 and 57-59: a [`kandc_bushing::Bushing6`] (local diagonal stiffness, orientation from
+/// [`kandc_bushing::bush_frame_from_axis`], optional tables) mounted on a body, with a scale
+/// factor per direction and a static preload.
 ///
 /// The deflection is the body's motion at the bush centre, in the bush frame: translation
 /// `d_l = R_b^T (p - p0)` and rotation `theta_l = R_b^T log(R)` (the rotation vector of the
-/// body's rotation from design; the chassis does not rotate). The elastic potential is
-/// `U = sum_k k_k x_k^2 / 2 + w0 . x` with `x = [d_l; theta_l]`, so the wrench the body exerts on
-/// the chassis through the bush (bush frame) is `e = dU/dx = K x + w0`: at the design position
-/// it is the static preload `w0` ([`Bushing::preload`]).
-/// The paper's linear law `F = K_g Q_g` with `K_g = R^T K_l R` (eq 43-44) is the small-angle
-/// form; the rotation-vector potential is its conservative finite-rotation extension (so that
-/// the tangent stiffness is symmetric at equilibrium).
+/// body's rotation from design; the chassis does not rotate), `R_b` the element's orientation
+/// (bush frame to global). The elastic potential is `U = sum_k k_k x_k^2 / 2 + w0 . x` with
+/// `x = [d_l; theta_l]`, so the wrench the body exerts on the chassis through the bush (bush
+/// frame) is `e = dU/dx = K x + w0`: at the design position it is the static preload `w0`
+/// ([`Bushing::preload`]). The paper's linear law `F = K_g Q_g` with `K_g = R^T K_l R` (eq
+/// 43-44, the paper's `R` global to local, i.e. `R_b^T`) is the small-angle form; the
+/// rotation-vector potential is its conservative finite-rotation extension (so that the
+/// tangent stiffness is symmetric at equilibrium).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Bushing {
     /// Name (unique in the model), e.g. `lca_front`.
@@ -76,53 +81,53 @@ pub struct Bushing {
     pub body: usize,
     /// Design position of the bush centre. Unit: m.
     pub at: Point3<f64>,
-    /// Orientation of the bush frame, local to global: column 0 is the bush axis.
-    pub frame: Rotation3<f64>,
-    /// Local diagonal stiffness `[x, y, z, rx, ry, rz]` (N/m, N m/rad) as the vehicle gives it.
-    pub stiffness: [f64; 6],
-    /// Scale factor per direction applied to `stiffness` (1 for the design bushing).
+    /// The element at scale 1: local stiffness `[x, y, z, rx, ry, rz]` (N/m, N m/rad) as the
+    /// vehicle gives it, the orientation (bush frame to global: column 0 is the bush axis), and
+    /// optional non-linear force-deflection tables. Where a direction has a table, its elastic
+    /// force is `scale * f(q)` and its rate `scale * f'(q)` instead of `k q` and `k` (each
+    /// direction's force depends on its own deflection only, so the element stays
+    /// conservative).
+    pub element: Bushing6,
+    /// Scale factor per direction applied to the element's forces (1 for the design bushing).
     pub scale: [f64; 6],
     /// The wrench `[force; moment]` the body exerts on the chassis through the bush at the
     /// design position (static preload), bush frame. Unit: N, N m.
     pub preload: [f64; 6],
-    /// Optional non-linear force-deflection tables (`kandc_bushing`): where a direction has a
-    /// table, its elastic force is `scale * f(q)` and its rate `scale * f'(q)` instead of
-    /// `k q` and `k` (each direction's force depends on its own deflection only, so the element
-    /// stays conservative).
-    pub curves: Option<kandc_bushing::NonlinearCurves>,
 }
 
 impl Bushing {
-    /// Elastic force (N or N m, without preload) and rate of direction `i` at deflection `q`.
+    /// A bushing on `body` at `at` with the unscaled, unloaded `element`.
     #[must_use]
-    pub fn force_and_rate(&self, i: usize, q: f64) -> (f64, f64) {
-        let table = self
-            .curves
-            .as_ref()
-            .and_then(|c| c.get(kandc_bushing::Direction::ALL[i]));
-        if let Some(t) = table {
-            (self.scale[i] * t.force(q), self.scale[i] * t.slope(q))
-        } else {
-            let k = self.stiffness[i] * self.scale[i];
-            (k * q, k)
+    pub fn new(name: &str, body: usize, at: Point3<f64>, element: Bushing6) -> Self {
+        Self {
+            name: name.to_owned(),
+            body,
+            at,
+            element,
+            scale: [1.0; 6],
+            preload: [0.0; 6],
         }
     }
 
+    /// Elastic force (N or N m, without preload) and rate of direction `i` at deflection `q`:
+    /// the element's, times the scale factor.
+    #[must_use]
+    pub fn force_and_rate(&self, i: usize, q: f64) -> (f64, f64) {
+        let (f, k) = self.element.generalised_force(Direction::ALL[i], q);
+        (self.scale[i] * f, self.scale[i] * k)
+    }
+
     /// The local rates at the design position (zero deflection): `stiffness * scale`, or the
-    /// tables' slopes at zero.
+    /// tables' slopes at zero times the scale.
     #[must_use]
     pub fn design_rates(&self) -> [f64; 6] {
         std::array::from_fn(|i| self.force_and_rate(i, 0.0).1)
     }
 
-    /// The effective local stiffness `stiffness * scale`.
+    /// Orientation of the bush frame, local to global (the element's).
     #[must_use]
-    pub fn effective_stiffness(&self) -> [f64; 6] {
-        let mut k = self.stiffness;
-        for (k, s) in k.iter_mut().zip(self.scale) {
-            *k *= s;
-        }
-        k
+    pub fn frame(&self) -> &Rotation3<f64> {
+        &self.element.orientation
     }
 }
 
@@ -271,7 +276,8 @@ impl Model {
     /// coincide and two directions of `b` normal to the axis stay normal to `a`'s axis.
     pub fn add_revolute(&mut self, a: Anchor, b: Anchor, axis: &Vector3<f64>) {
         let u = axis.normalize();
-        let (v, w) = normals(&u);
+        let v = any_perpendicular(&u);
+        let w = u.cross(&v);
         self.constraints.push(Constraint::Coincident { a, b });
         self.constraints.push(Constraint::Perpendicular {
             a: (a.on, u),
@@ -317,28 +323,6 @@ impl Model {
     pub fn bushing_index(&self, name: &str) -> Option<usize> {
         self.bushings.iter().position(|b| b.name == name)
     }
-}
-
-/// Two unit vectors normal to `u` and to each other (a right-handed triad `u, v, w`).
-#[must_use]
-pub fn normals(u: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    let helper = if u.z.abs() < 0.9 {
-        Vector3::z()
-    } else {
-        Vector3::x()
-    };
-    let w = (helper - u * u.dot(&helper)).normalize();
-    let v = w.cross(u);
-    (v, w)
-}
-
-/// The bush frame for an axis: local x along `axis`; local z the part of global z normal to the
-/// axis (global x when the axis is nearly vertical); local y = z x x.
-#[must_use]
-pub fn bush_frame(axis: &Vector3<f64>) -> Rotation3<f64> {
-    let x = axis.normalize();
-    let (y, z) = normals(&x);
-    Rotation3::from_matrix_unchecked(nalgebra::Matrix3::from_columns(&[x, y, z]))
 }
 
 /// The pose of every body relative to design: translation of the reference point and rotation.

@@ -16,7 +16,9 @@ use kandc_kinematics::hardpoints::{EndJoint, MemberKind, mirror, mirror_vector};
 
 use crate::alignment::Side;
 use crate::error::Error;
-use crate::model::{Anchor, AntiRollBar, Bushing, Constraint, Model, Spring, bush_frame};
+use kandc_bushing::{Bushing6, LocalStiffness};
+
+use crate::model::{Anchor, AntiRollBar, Bushing, Constraint, Model, Spring};
 use crate::suspension::input::{BushingInput, DoubleWishboneInput, MultiLinkInput};
 
 /// How the bushings are represented.
@@ -89,33 +91,11 @@ fn push_bushing(
     side: Side,
 ) -> Result<(), Error> {
     let axis = pick_v(&b.axis, side);
-    if !(axis.iter().all(|v| v.is_finite()) && axis.norm() > 1e-9) {
-        return Err(build_error(
-            axle,
-            format!("bushing `{}` has a zero or non-finite axis", b.name),
-        ));
-    }
-    for (i, k) in b.stiffness.iter().enumerate() {
-        if !(k.is_finite() && *k > 0.0) {
-            return Err(build_error(
-                axle,
-                format!(
-                    "bushing `{}` stiffness [{i}] = {k}: it must be finite and greater than zero",
-                    b.name
-                ),
-            ));
-        }
-    }
-    model.bushings.push(Bushing {
-        name: b.name.clone(),
-        body,
-        at: pick(at, side),
-        frame: bush_frame(&axis),
-        stiffness: b.stiffness,
-        scale: [1.0; 6],
-        preload: [0.0; 6],
-        curves: None,
-    });
+    let element = Bushing6::from_axis(LocalStiffness::from_array(b.stiffness), &axis)
+        .map_err(|e| build_error(axle, format!("bushing `{}`: {e}", b.name)))?;
+    model
+        .bushings
+        .push(Bushing::new(&b.name, body, pick(at, side), element));
     Ok(())
 }
 

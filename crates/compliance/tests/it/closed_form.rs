@@ -1,7 +1,8 @@
 //! A hand-solvable case: one rigid bar on two bushings, against its closed form.
 
 use approx::assert_relative_eq;
-use kandc_compliance::model::{Bushing, Load, Model, bush_frame};
+use kandc_bushing::{Bushing6, LocalStiffness};
+use kandc_compliance::model::{Bushing, Load, Model};
 use kandc_compliance::solver::{Equilibrium, SolverSettings, solve_equilibrium};
 use nalgebra::{Point3, Vector3};
 
@@ -20,16 +21,13 @@ fn bar_on_two_bushings_matches_its_closed_form() {
     };
     let bar = m.add_body("bar", Point3::origin());
     for x in [-a, a] {
-        m.bushings.push(Bushing {
-            name: format!("b{x}"),
-            body: bar,
-            at: Point3::new(x, 0.0, 0.0),
-            frame: bush_frame(&Vector3::x()),
-            stiffness: [k_a, k_r, k_r, k_t, k_c, k_c],
-            scale: [1.0; 6],
-            preload: [0.0; 6],
-            curves: None,
-        });
+        let k = LocalStiffness::from_array([k_a, k_r, k_r, k_t, k_c, k_c]);
+        m.bushings.push(Bushing::new(
+            &format!("b{x}"),
+            bar,
+            Point3::new(x, 0.0, 0.0),
+            Bushing6::from_axis(k, &Vector3::x()).unwrap(),
+        ));
     }
     let (fz, my, fx, mx) = (2.0, 0.05, 1.5, 0.01);
     let loads = [Load {

@@ -1,5 +1,6 @@
 //! Integration tests of kandc-compliance (one binary).
 
+mod bush_frame;
 mod checks;
 mod closed_form;
 mod common;

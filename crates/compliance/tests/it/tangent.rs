@@ -2,11 +2,9 @@
 //! residual, on a model that uses every element and constraint type at a general state.
 
 use approx::assert_relative_eq;
-use kandc_bushing::{CurveTable, Direction};
+use kandc_bushing::{Bushing6, CurveTable, Direction, LocalStiffness};
 use kandc_compliance::assembly::assemble;
-use kandc_compliance::model::{
-    Anchor, AntiRollBar, Bushing, Load, Model, Spring, State, bush_frame,
-};
+use kandc_compliance::model::{Anchor, AntiRollBar, Bushing, Load, Model, Spring, State};
 use kandc_compliance::so3::exp;
 use nalgebra::{DVector, Point3, Unit, Vector3};
 
@@ -18,37 +16,32 @@ fn all_elements_model() -> Model {
     let a = m.add_body("a", Point3::new(0.1, 0.5, 0.2));
     let b = m.add_body("b", Point3::new(0.0, 0.7, 0.3));
     let c = m.add_body("c", Point3::new(0.0, -0.6, 0.25));
+    let ka = LocalStiffness::from_array([1e6, 5e6, 6e6, 300.0, 2000.0, 2500.0]);
+    // A progressive table in y and rz (non-linear element), linear elsewhere.
+    let curves = kandc_bushing::NonlinearCurves::new()
+        .with(
+            Direction::Y,
+            CurveTable::progressive(Direction::Y, 5e6, 0.004, 0.08, 40).unwrap(),
+        )
+        .with(
+            Direction::Rz,
+            CurveTable::progressive(Direction::Rz, 2500.0, 0.05, 1.0, 40).unwrap(),
+        );
+    let element = Bushing6::from_axis(ka, &Vector3::new(0.4, -0.05, 0.01))
+        .unwrap()
+        .with_curves(curves);
     m.bushings.push(Bushing {
-        name: "ba".into(),
-        body: a,
-        at: Point3::new(0.3, 0.4, 0.2),
-        frame: bush_frame(&Vector3::new(0.4, -0.05, 0.01)),
-        stiffness: [1e6, 5e6, 6e6, 300.0, 2000.0, 2500.0],
         scale: [1.0, 1.2, 0.8, 1.0, 1.5, 1.0],
         preload: [120.0, -300.0, 50.0, 4.0, -7.0, 2.0],
-        // A progressive table in y and z (non-linear element), linear elsewhere.
-        curves: Some(
-            kandc_bushing::NonlinearCurves::new()
-                .with(
-                    Direction::Y,
-                    CurveTable::progressive(Direction::Y, 5e6, 0.004, 0.08, 40).unwrap(),
-                )
-                .with(
-                    Direction::Rz,
-                    CurveTable::progressive(Direction::Rz, 2500.0, 0.05, 1.0, 40).unwrap(),
-                ),
-        ),
+        ..Bushing::new("ba", a, Point3::new(0.3, 0.4, 0.2), element)
     });
-    m.bushings.push(Bushing {
-        name: "bc".into(),
-        body: c,
-        at: Point3::new(0.1, -0.4, 0.2),
-        frame: bush_frame(&Vector3::new(0.0, 0.0, 1.0)),
-        stiffness: [2e6, 3e6, 4e6, 500.0, 800.0, 900.0],
-        scale: [1.0; 6],
-        preload: [0.0; 6],
-        curves: None,
-    });
+    let kc = LocalStiffness::from_array([2e6, 3e6, 4e6, 500.0, 800.0, 900.0]);
+    m.bushings.push(Bushing::new(
+        "bc",
+        c,
+        Point3::new(0.1, -0.4, 0.2),
+        Bushing6::from_axis(kc, &Vector3::new(0.0, 0.0, 1.0)).unwrap(),
+    ));
     m.springs.push(Spring {
         name: "s".into(),
         a: Anchor::chassis(Point3::new(0.0, 0.5, 0.7)),
