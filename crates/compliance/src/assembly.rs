@@ -199,7 +199,9 @@ pub fn elastic_energy(model: &Model, state: &State) -> f64 {
     for b in &model.bushings {
         let x = bushing_deflection(model, state, b);
         let k = b.element.stiffness.as_array();
-        u += (0..6).map(|i| 0.5 * b.scale[i] * k[i] * x[i] * x[i]).sum::<f64>();
+        u += (0..6)
+            .map(|i| 0.5 * b.scale[i] * k[i] * x[i] * x[i])
+            .sum::<f64>();
     }
     for s in &model.springs {
         let (l, _) = line(model, state, &s.a, &s.b);

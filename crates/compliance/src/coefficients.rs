@@ -1,21 +1,28 @@
 //! Per-axle K&C coefficients, the wheel-centre compliance matrix, and the derivatives of the
 //! coefficients with respect to every bushing stiffness.
 //!
-//! K&C coefficients are derivatives at the design state (design note kc-coupling.md section 2):
-//! each is a linear function of the solution of the linearised equilibrium (the KKT system at
-//! the design state, spring and bushing preloads and the supports' multipliers included in its
-//! tangent) for a unit right-hand side: a unit force or moment at the contact patches, or a unit
-//! prescribed travel of the rig's wheel supports. One LU factorisation serves them all.
+//! K&C coefficients are derivatives at the design state: each is a linear function
+//! `c = L^T x + M^T lambda` of the solution of the linearised equilibrium (the KKT system
+//! `K x + J^T lambda = F`, `J x = G` at the design state, spring and bushing preloads and the
+//! supports' multipliers included in its tangent `K`) for a unit right-hand side: a unit force
+//! or moment at the contact patches (`F`), or a unit prescribed travel of the rig's wheel
+//! supports (`G`). The system is solved by the null-space method ([`crate::reduction`]): one
+//! Cholesky factorisation of the reduced stiffness `Z^T K Z` per evaluation serves every
+//! right-hand side and every adjoint.
 //!
-//! Derivatives (implicit function theorem): with `A(k) x = b` and a coefficient `c = L^T x`,
-//! `dc/dk = -z^T (dA/dk) x` with the adjoint `z = A^-1 L` (`A` is symmetric). The design state
-//! does not move with `k` (the bushing preloads are kept, see [`crate::suspension`]), `b` and
-//! `L` do not depend on `k`, and `A` is affine in `k`: a bushing's stiffness `k_d` in
-//! direction `d` enters as `k_d m_d m_d^T`, `m_d` the rate of its local deflection `d` per
-//! generalised coordinate, so `dc/dk_d = -sum over both sides (m_d . z)(m_d . x)`. This is
-//! exact; there is no geometric-stiffness term depending on `k`.
+//! Derivatives (implicit function theorem): with `A(k) u = b` (`A` the symmetric KKT matrix,
+//! `u = (x, lambda)`) and `c = l^T u`, `dc/dk = -w^T (dA/dk) u` with the adjoint `w = A^-1 l`.
+//! The design state does not move with `k` (the bushing preloads are kept, see
+//! [`crate::suspension`]), `b` and `l` do not depend on `k`, and `A` is affine in `k`: a
+//! bushing's stiffness `k_d` in direction `d` enters `K` as `k_d m_d m_d^T`, `m_d` the rate of
+//! its local deflection `d` per generalised coordinate, so
+//! `dc/dk_d = -sum over both sides (m_d . w_x)(m_d . x)`. This is exact; there is no
+//! geometric-stiffness term depending on `k`. In the reduced coordinates `x = X_p + Z y`, and
+//! the adjoint's displacement part is `w_x = W + Z zeta` with `W = J^+ M` and
+//! `(Z^T K Z) zeta = Z^T (L - K W)`; `(m_d . x)` and `(m_d . w_x)` are rows of
+//! `B x` and `B w_x` (`B` the stacked `m_d^T`).
 //!
-//! # Sign conventions (vehicle axes ISO 8855, SPEC.md)
+//! # Sign conventions (vehicle axes ISO 8855: x forward, y left, z up)
 //! - Road-wheel steer `delta` positive to the left (about +z): `delta = -toe` on the left wheel,
 //!   `+toe` on the right (toe positive toe-in). Inclination to the ground `gamma` positive with
 //!   the wheel top towards +y: `gamma = camber` on the left, `-camber` on the right (camber
@@ -27,7 +34,6 @@
 //!   Steer is unchanged by the body's roll to first order; the inclination to the ground is the
 //!   inclination to the body minus `phi`.
 
-use faer::Mat;
 use nalgebra::{DMatrix, DVector, Matrix6, SMatrix, Vector3};
 use serde::Serialize;
 
@@ -36,7 +42,7 @@ use kandc_bushing::Direction;
 use crate::alignment::{Side, toe_camber_gradients};
 use crate::assembly::{assemble, deflection_rate};
 use crate::error::Error;
-use crate::solver::kkt_matrix;
+use crate::reduction::{BushingRates, NullSpace, ReducedStiffness, bushing_rows};
 use crate::suspension::SuspensionModel;
 
 /// The K&C coefficients of one axle at its design state.
@@ -140,73 +146,48 @@ pub struct BushingDerivative {
     pub d_dk: [f64; AxleCoefficients::COUNT],
 }
 
-/// A suspension axle prepared for fast K&C evaluations under bushing stiffness scale factors:
-/// the design tangent without the bushings' elastic part is assembled once, and each
-/// evaluation adds the bushings' `k m m^T` terms, factorises once and solves.
+/// A suspension axle prepared for fast K&C evaluations under bushing stiffness scale factors.
+///
+/// At construction: the design tangent without the bushings' elastic part `K_0`, the
+/// constraint Jacobian `J` (which no stiffness changes), the null-space basis `Z` of `J`, and
+/// every right-hand side and coefficient functional reduced to it ([`crate::reduction`]). Each
+/// evaluation then forms the `(n - m) x (n - m)` reduced stiffness `Z^T K_0 Z + P^T D P` (20 x 20
+/// for the reference front axle, whose full KKT system has 52 unknowns), factorises it once by
+/// Cholesky and solves every right-hand side (and, for the derivatives, every adjoint) with
+/// that one factor.
+///
+/// The linear solver is chosen by measurement (criterion, `kandc-benches` `compliance` bench,
+/// reference front axle, one run at load average 11 on 2 cores): the 20 x 20 reduced stiffness
+/// is factorised in 2.0 us by nalgebra's Cholesky, 3.1 us by faer's, 2.7 us by nalgebra's LU and
+/// 6.8 us by faer's; the LU of the full 52 x 52 KKT matrix, which the former path factorised per
+/// evaluation, takes 32 us (nalgebra) or 24 us (faer). Both axles' coefficients took 163 us
+/// (nalgebra LU of the KKT system) or 133 us (faer) and take 52 us; with the derivatives, 258 or
+/// 166 us before and 89 us now.
 #[derive(Debug, Clone)]
 pub struct AxleModel {
     /// The whole axle (left, right, anti-roll bar, rig supports) at design.
     pub suspension: SuspensionModel,
+    /// `K_0`, symmetrised.
     fixed_tangent: DMatrix<f64>,
+    /// `J`, all constraints (the supports included).
     jacobian: DMatrix<f64>,
-    /// Per model bushing: body index and the 6x6 matrix of deflection rates (rows: local
-    /// directions; columns: the body's 6 coordinates).
-    rates: Vec<(usize, SMatrix<f64, 6, 6>)>,
-    /// Per model bushing: the design rates at scale 1 (the linear stiffness, or a table's slope
-    /// at zero deflection).
-    base_rates: Vec<[f64; 6]>,
-}
-
-/// Linear solver for the assembled system.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum LinearSolver {
-    /// nalgebra's dense LU with partial pivoting.
-    #[default]
-    Nalgebra,
-    /// faer's dense LU with partial pivoting.
-    Faer,
-}
-
-enum Factor {
-    Nalgebra(nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>),
-    Faer(faer::linalg::solvers::PartialPivLu<f64>),
-}
-
-impl Factor {
-    fn new(a: DMatrix<f64>, which: LinearSolver) -> Result<Self, Error> {
-        let size = a.nrows();
-        match which {
-            LinearSolver::Nalgebra => {
-                let lu = a.lu();
-                if lu.is_invertible() {
-                    Ok(Self::Nalgebra(lu))
-                } else {
-                    Err(Error::Singular { size })
-                }
-            }
-            LinearSolver::Faer => {
-                let m = Mat::from_fn(size, size, |i, j| a[(i, j)]);
-                Ok(Self::Faer(m.partial_piv_lu()))
-            }
-        }
-    }
-
-    fn solve(&self, b: &DMatrix<f64>) -> Result<DMatrix<f64>, Error> {
-        let out = match self {
-            Self::Nalgebra(lu) => lu.solve(b).ok_or(Error::Singular { size: b.nrows() })?,
-            Self::Faer(lu) => {
-                use faer::linalg::solvers::Solve;
-                let rhs = Mat::from_fn(b.nrows(), b.ncols(), |i, j| b[(i, j)]);
-                let x = lu.solve(&rhs);
-                DMatrix::from_fn(b.nrows(), b.ncols(), |i, j| x[(i, j)])
-            }
-        };
-        if out.iter().all(|v| v.is_finite()) {
-            Ok(out)
-        } else {
-            Err(Error::Singular { size: b.nrows() })
-        }
-    }
+    /// Per model bushing: body, deflection rates, rates at scale 1.
+    bushings: Vec<BushingRates>,
+    /// `Z^T K_0 Z` and `P = B Z` for the supported axle.
+    reduced: ReducedStiffness,
+    /// `Z^T (F - K_0 X_p)`: the reduced right-hand sides without the bushings' part (columns in
+    /// `RHS_*` order).
+    reduced_rhs: DMatrix<f64>,
+    /// `B X_p`: the bushing deflection rates of the particular solutions `X_p = J^+ G`.
+    particular_rates: DMatrix<f64>,
+    /// `B W`, `W = J^+ M`: the bushing deflection rates of the multiplier functionals' weights.
+    weight_rates: DMatrix<f64>,
+    /// `Z^T (L - K_0 W)`: the coefficient functionals on the reduced coordinates (columns in
+    /// [`AxleCoefficients::NAMES`] order).
+    reduced_functionals: DMatrix<f64>,
+    /// The part of each coefficient that no stiffness changes:
+    /// `(L - K_0 W)^T X_p + W^T F` (and the body roll's -1 in the roll camber).
+    constant: [f64; AxleCoefficients::COUNT],
 }
 
 /// Column order of the unit right-hand sides.
@@ -222,6 +203,19 @@ const N_RHS: usize = 6;
 const COEF_RHS: [usize; AxleCoefficients::COUNT] = [
     RHS_ROLL, RHS_FY, RHS_ROLL, RHS_ROLL, RHS_FY, RHS_FY, RHS_MZ, RHS_FX_CP, RHS_FX_WC, RHS_TRAVEL,
 ];
+
+/// The primal and (optionally) adjoint bushing deflection rates of one evaluation.
+struct Solved {
+    /// Local rates `[x, y, z, rx, ry, rz]` of every model bushing at the variant (stiffness
+    /// times scale), in `P`'s row order.
+    rates: Vec<f64>,
+    coefficients: [f64; AxleCoefficients::COUNT],
+    /// `E = B x` for every right-hand side: bushing direction rows, `RHS_*` columns.
+    deflections: DMatrix<f64>,
+    /// `P^T D`.
+    weighted_transpose: DMatrix<f64>,
+    factor: nalgebra::Cholesky<f64, nalgebra::Dyn>,
+}
 
 impl AxleModel {
     /// Prepare an axle model (it must have the [`crate::suspension::Layout::Axle`] layout).
@@ -243,141 +237,81 @@ impl AxleModel {
             Some(&suspension.design.multipliers),
             true,
         );
-        let n = suspension.model.n_dof();
-        let rates = suspension
-            .model
-            .bushings
-            .iter()
-            .map(|b| {
-                let mut m = SMatrix::<f64, 6, 6>::zeros();
-                for j in 0..6 {
-                    let mut dq = DVector::zeros(n);
-                    dq[6 * b.body + j] = 1.0;
-                    let x = deflection_rate(&suspension.model.bodies, b, &dq);
-                    m.set_column(j, &x);
-                }
-                (b.body, m)
-            })
-            .collect();
-        let base_rates = suspension
-            .model
-            .bushings
-            .iter()
-            .map(|b| {
-                let mut unit = b.clone();
-                unit.scale = [1.0; 6];
-                unit.design_rates()
-            })
-            .collect();
+        let mut fixed_tangent = a.tangent;
+        let t = fixed_tangent.transpose();
+        fixed_tangent += t;
+        fixed_tangent *= 0.5;
+        let bushings = bushing_rates(&suspension);
+        let null = NullSpace::new(&a.jacobian)?;
+        let z = &null.basis;
+        let (forces, motions) = right_hand_sides(&suspension);
+        let (on_x, on_lambda) = functionals(&suspension);
+        let particular = &null.pseudo_inverse * motions;
+        let weights = &null.pseudo_inverse * on_lambda;
+        let on_x_net = on_x - &fixed_tangent * &weights;
+        let reduced_rhs = z.tr_mul(&(&forces - &fixed_tangent * &particular));
+        let mut constant = [0.0; AxleCoefficients::COUNT];
+        for (c, v) in constant.iter_mut().enumerate() {
+            let r = COEF_RHS[c];
+            *v = on_x_net.column(c).dot(&particular.column(r))
+                + weights.column(c).dot(&forces.column(r));
+        }
+        // Inclination to the ground = to the body - phi.
+        constant[3] -= 1.0;
         Ok(Self {
-            suspension,
-            base_rates,
-            fixed_tangent: a.tangent,
+            reduced: ReducedStiffness::new(&fixed_tangent, z, &bushings),
+            particular_rates: bushing_rows(&bushings, &particular),
+            weight_rates: bushing_rows(&bushings, &weights),
+            reduced_functionals: z.tr_mul(&on_x_net),
+            reduced_rhs,
+            constant,
+            fixed_tangent,
             jacobian: a.jacobian,
-            rates,
+            bushings,
+            suspension,
         })
     }
 
-    fn check_scales(&self, scales: &[[f64; 6]]) -> Result<(), Error> {
-        let mut s = self.suspension.clone();
-        s.set_scales(scales)
+    /// The local rates of every model bushing direction at `scales` (validated).
+    fn rates(&self, scales: &[[f64; 6]]) -> Result<Vec<f64>, Error> {
+        self.suspension.check_scales(scales)?;
+        let nb = scales.len().max(1);
+        Ok(self
+            .bushings
+            .iter()
+            .enumerate()
+            .flat_map(|(i, b)| (0..6).map(move |d| b.base[d] * scales[i % nb][d]))
+            .collect())
     }
 
-    /// The design tangent with the bushings at `stiffness * scales`.
-    fn tangent(&self, scales: &[[f64; 6]]) -> DMatrix<f64> {
-        let mut k = self.fixed_tangent.clone();
-        let nb = self.suspension.bushing_names.len();
-        for (idx, (body, m)) in self.rates.iter().enumerate() {
-            let s = scales[idx % nb.max(1)];
-            let diag = Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| {
-                self.base_rates[idx][i] * s[i]
-            }));
-            let block = m.transpose() * diag * m;
-            let o = 6 * body;
-            for c in 0..6 {
-                for r in 0..6 {
-                    k[(o + r, o + c)] += block[(r, c)];
-                }
+    /// Factorise the reduced stiffness at `scales` and solve every right-hand side.
+    fn solve(&self, scales: &[[f64; 6]]) -> Result<Solved, Error> {
+        let rates = self.rates(scales)?;
+        let ptd = self.reduced.weighted_transpose(&rates);
+        let factor = self.reduced.factor(&ptd)?;
+        let rhs = &self.reduced_rhs - &ptd * &self.particular_rates;
+        let y = factor.solve(&rhs);
+        let deflections = &self.particular_rates + &self.reduced.rows * &y;
+        let mut coefficients = self.constant;
+        for (c, v) in coefficients.iter_mut().enumerate() {
+            let r = COEF_RHS[c];
+            *v += self.reduced_functionals.column(c).dot(&y.column(r));
+            for (i, k) in rates.iter().enumerate() {
+                *v -= k * self.weight_rates[(i, c)] * deflections[(i, r)];
             }
         }
-        k
-    }
-
-    /// The unit right-hand sides (columns in `RHS_*` order) of the supported KKT system.
-    fn rhs(&self, s: f64) -> DMatrix<f64> {
-        let sm = &self.suspension;
-        let n = sm.model.n_dof();
-        let m = sm.model.n_constraints();
-        let t = sm.track_m;
-        let mut b = DMatrix::zeros(n + m, N_RHS);
-        for (ci, c) in sm.corners.iter().enumerate() {
-            let row = n + sm.constraint_row(sm.supports[ci]);
-            // Roll: z_left = -t/2, z_right = +t/2 per unit phi; travel: +1 both.
-            b[(row, RHS_ROLL)] = s * (-c.side.sign() * 0.5 * t);
-            b[(row, RHS_TRAVEL)] = s;
-            let k = 6 * c.knuckle;
-            let a = c.contact_patch - c.wheel_centre;
-            let put = |b: &mut DMatrix<f64>, col: usize, f: Vector3<f64>, lever: Vector3<f64>| {
-                let mo = lever.cross(&f);
-                for j in 0..3 {
-                    b[(k + j, col)] += f[j];
-                    b[(k + 3 + j, col)] += mo[j];
-                }
-            };
-            put(&mut b, RHS_FY, Vector3::y(), a);
-            put(&mut b, RHS_FX_CP, Vector3::x(), a);
-            put(&mut b, RHS_FX_WC, Vector3::x(), Vector3::zeros());
-            b[(k + 5, RHS_MZ)] += 1.0;
+        if coefficients.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Singular {
+                size: self.reduced.rows.ncols(),
+            });
         }
-        b
-    }
-
-    /// The coefficient functionals (columns in [`AxleCoefficients::NAMES`] order): each
-    /// coefficient is `L^T x` for the solution `x` of its right-hand side.
-    fn functionals(&self, s: f64) -> DMatrix<f64> {
-        let sm = &self.suspension;
-        let n = sm.model.n_dof();
-        let m = sm.model.n_constraints();
-        let t = sm.track_m;
-        let mut l = DMatrix::zeros(n + m, AxleCoefficients::COUNT);
-        for (ci, c) in sm.corners.iter().enumerate() {
-            let sign = c.side.sign();
-            let (gt, gc) = toe_camber_gradients(&c.spin_axis, c.side);
-            let k = 6 * c.knuckle + 3;
-            // Support force on the wheel dFz = -s dlambda'.
-            let row = n + sm.constraint_row(sm.supports[ci]);
-            // 0 roll stiffness: -(t/2)(dFz_l - dFz_r).
-            l[(row, 0)] += -(t / 2.0) * sign * (-s);
-            // 1 roll centre: t (dFz_r - dFz_l) / 4.
-            l[(row, 1)] += t / 4.0 * (-sign) * (-s);
-            // 9 wheel rate: mean dFz.
-            l[(row, 9)] += 0.5 * (-s);
-            for j in 0..3 {
-                // steer delta = -sign toe; mean over two wheels.
-                let steer = -sign * 0.5 * gt[j];
-                // inclination gamma = sign camber.
-                let incl = sign * 0.5 * gc[j];
-                let toe = 0.5 * gt[j];
-                l[(k + j, 2)] += steer;
-                l[(k + j, 3)] += incl;
-                l[(k + j, 4)] += steer;
-                l[(k + j, 5)] += incl;
-                l[(k + j, 6)] += steer;
-                l[(k + j, 7)] += toe;
-                l[(k + j, 8)] += toe;
-            }
-        }
-        l
-    }
-
-    /// The symmetric supported KKT matrix at `scales` and its row scale.
-    fn kkt(&self, scales: &[[f64; 6]]) -> (DMatrix<f64>, f64) {
-        let k = self.tangent(scales);
-        let (mut a, s) = kkt_matrix(&k, &self.jacobian);
-        let t = a.transpose();
-        a += t;
-        a *= 0.5;
-        (a, s)
+        Ok(Solved {
+            rates,
+            coefficients,
+            deflections,
+            weighted_transpose: ptd,
+            factor,
+        })
     }
 
     /// Scale factors of 1 for every bushing of the axle.
@@ -388,74 +322,45 @@ impl AxleModel {
 
     /// The K&C coefficients with bushing stiffness scale factors `scales` (one row per bushing
     /// of [`SuspensionModel::bushing_names`], applied to both sides).
-    pub fn coefficients(
-        &self,
-        scales: &[[f64; 6]],
-        solver: LinearSolver,
-    ) -> Result<AxleCoefficients, Error> {
-        self.check_scales(scales)?;
-        let (a, s) = self.kkt(scales);
-        let lu = Factor::new(a, solver)?;
-        let x = lu.solve(&self.rhs(s))?;
-        let l = self.functionals(s);
-        let mut v = [0.0; AxleCoefficients::COUNT];
-        for (c, val) in v.iter_mut().enumerate() {
-            *val = l.column(c).dot(&x.column(COEF_RHS[c]));
-        }
-        // Inclination to the ground = to the body - phi.
-        v[3] -= 1.0;
-        Ok(AxleCoefficients::from_values(&v))
+    pub fn coefficients(&self, scales: &[[f64; 6]]) -> Result<AxleCoefficients, Error> {
+        Ok(AxleCoefficients::from_values(
+            &self.solve(scales)?.coefficients,
+        ))
     }
 
     /// The coefficients and their derivatives with respect to every bushing stiffness (both
-    /// sides together), by the adjoint method (module docs).
+    /// sides together), by the adjoint method (module docs), with the same factor.
     pub fn coefficient_derivatives(
         &self,
         scales: &[[f64; 6]],
-        solver: LinearSolver,
     ) -> Result<(AxleCoefficients, Vec<BushingDerivative>), Error> {
-        self.check_scales(scales)?;
-        let (a, s) = self.kkt(scales);
-        let lu = Factor::new(a, solver)?;
-        let x = lu.solve(&self.rhs(s))?;
-        let l = self.functionals(s);
-        let z = lu.solve(&l)?;
-        let mut v = [0.0; AxleCoefficients::COUNT];
-        for (c, val) in v.iter_mut().enumerate() {
-            *val = l.column(c).dot(&x.column(COEF_RHS[c]));
-        }
-        v[3] -= 1.0;
+        let s = self.solve(scales)?;
+        // Adjoints: zeta = H^-1 (Z^T (L - K_0 W) - P^T D B W); their bushing deflection rates
+        // B (W + Z zeta).
+        let adjoint_rhs = &self.reduced_functionals - &s.weighted_transpose * &self.weight_rates;
+        let zeta = s.factor.solve(&adjoint_rhs);
+        let adjoint = &self.weight_rates + &self.reduced.rows * zeta;
         let nb = self.suspension.bushing_names.len();
         let mut out = Vec::with_capacity(6 * nb);
         for (i, name) in self.suspension.bushing_names.iter().enumerate() {
             for d in Direction::ALL {
                 let di = d.index();
                 let mut dd = [0.0; AxleCoefficients::COUNT];
-                for c in &self.suspension.corners {
-                    let idx = c.first_bushing + i;
-                    let (body, m) = &self.rates[idx];
-                    let row = m.row(di);
-                    for (ci, val) in dd.iter_mut().enumerate() {
-                        let xc = x.column(COEF_RHS[ci]);
-                        let zc = z.column(ci);
-                        let (mut mx, mut mz) = (0.0, 0.0);
-                        for j in 0..6 {
-                            mx += row[j] * xc[6 * body + j];
-                            mz += row[j] * zc[6 * body + j];
-                        }
-                        *val -= mx * mz;
+                for corner in &self.suspension.corners {
+                    let row = 6 * (corner.first_bushing + i) + di;
+                    for (c, v) in dd.iter_mut().enumerate() {
+                        *v -= s.deflections[(row, COEF_RHS[c])] * adjoint[(row, c)];
                     }
                 }
-                let k = self.base_rates[i][di] * scales[i][di];
                 out.push(BushingDerivative {
                     bushing: name.clone(),
                     direction: d,
-                    stiffness: k,
+                    stiffness: s.rates[6 * i + di],
                     d_dk: dd,
                 });
             }
         }
-        Ok((AxleCoefficients::from_values(&v), out))
+        Ok((AxleCoefficients::from_values(&s.coefficients), out))
     }
 
     /// The wheel-centre compliance matrix of the axle (Adams/Car style): rows the
@@ -463,58 +368,51 @@ impl AxleModel {
     /// wheel centre, columns the unit forces `[Fx, Fy, Fz]` (N) and moments `[Mx, My, Mz]`
     /// (N m) at the left then right wheel centre; 12x12. The wheel is carried by the spring
     /// (the rig's supports replaced by the design vertical loads as dead loads), the body fixed.
-    pub fn wheel_centre_compliance(
-        &self,
-        scales: &[[f64; 6]],
-        solver: LinearSolver,
-    ) -> Result<DMatrix<f64>, Error> {
-        self.check_scales(scales)?;
+    /// Solved by the same null-space reduction as the coefficients, with the null space of the
+    /// Jacobian without the supports.
+    pub fn wheel_centre_compliance(&self, scales: &[[f64; 6]]) -> Result<DMatrix<f64>, Error> {
+        let rates = self.rates(scales)?;
         let sm = &self.suspension;
-        let (a, _) = self.kkt(scales);
-        let n = sm.model.n_dof();
-        let drop: Vec<usize> = sm
-            .supports
-            .iter()
-            .map(|&c| n + sm.constraint_row(c))
+        let support_rows: Vec<usize> = sm.supports.iter().map(|&c| sm.constraint_row(c)).collect();
+        let kept: Vec<usize> = (0..self.jacobian.nrows())
+            .filter(|i| !support_rows.contains(i))
             .collect();
-        let keep: Vec<usize> = (0..a.nrows()).filter(|i| !drop.contains(i)).collect();
-        let reduced = DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
-        let lu = Factor::new(reduced, solver)?;
+        let jacobian = self.jacobian.select_rows(&kept);
+        let null = NullSpace::new(&jacobian)?;
+        let reduced = ReducedStiffness::new(&self.fixed_tangent, &null.basis, &self.bushings);
+        let factor = reduced.factor(&reduced.weighted_transpose(&rates))?;
         let nc = sm.corners.len();
-        let mut b = DMatrix::zeros(keep.len(), 6 * nc);
+        let mut f = DMatrix::zeros(sm.model.n_dof(), 6 * nc);
         for (ci, c) in sm.corners.iter().enumerate() {
             for j in 0..6 {
                 // The knuckle's reference point is the wheel centre: a unit wrench there is a
                 // unit generalised force.
-                b[(6 * c.knuckle + j, 6 * ci + j)] = 1.0;
+                f[(6 * c.knuckle + j, 6 * ci + j)] = 1.0;
             }
         }
-        let x = lu.solve(&b)?;
+        let x = &null.basis * factor.solve(&null.basis.tr_mul(&f));
         let mut c = DMatrix::zeros(6 * nc, 6 * nc);
         for (ri, corner) in sm.corners.iter().enumerate() {
-            for j in 0..6 {
-                for col in 0..6 * nc {
-                    c[(6 * ri + j, col)] = x[(6 * corner.knuckle + j, col)];
-                }
-            }
+            c.rows_mut(6 * ri, 6)
+                .copy_from(&x.rows(6 * corner.knuckle, 6));
         }
         Ok(c)
     }
 
     /// The left wheel's 6x6 block of [`AxleModel::wheel_centre_compliance`].
-    pub fn wheel_compliance_6x6(
-        &self,
-        scales: &[[f64; 6]],
-        solver: LinearSolver,
-    ) -> Result<Matrix6<f64>, Error> {
-        let c = self.wheel_centre_compliance(scales, solver)?;
+    pub fn wheel_compliance_6x6(&self, scales: &[[f64; 6]]) -> Result<Matrix6<f64>, Error> {
+        let c = self.wheel_centre_compliance(scales)?;
         Ok(Matrix6::from_fn(|i, j| c[(i, j)]))
     }
 
-    /// The supported design KKT matrix at `scales` (for benchmarks of the linear solvers).
-    #[must_use]
-    pub fn design_kkt(&self, scales: &[[f64; 6]]) -> DMatrix<f64> {
-        self.kkt(scales).0
+    /// The reduced stiffness `Z^T K Z` of the supported axle at `scales`, the matrix every
+    /// evaluation factorises (order `n - m`: 20 for the reference front axle). Unit: that of
+    /// the tangent (N/m, N, N m/rad blocks) in the orthonormal basis `Z`.
+    pub fn reduced_stiffness(&self, scales: &[[f64; 6]]) -> Result<DMatrix<f64>, Error> {
+        let rates = self.rates(scales)?;
+        Ok(self
+            .reduced
+            .matrix(&self.reduced.weighted_transpose(&rates)))
     }
 
     /// Side of corner `i`.
@@ -522,6 +420,101 @@ impl AxleModel {
     pub fn side(&self, i: usize) -> Side {
         self.suspension.corners[i].side
     }
+}
+
+/// Per model bushing: its body, its deflection rates at the design state and its rates at
+/// scale 1.
+fn bushing_rates(sm: &SuspensionModel) -> Vec<BushingRates> {
+    let n = sm.model.n_dof();
+    sm.model
+        .bushings
+        .iter()
+        .map(|b| {
+            let mut rates = SMatrix::<f64, 6, 6>::zeros();
+            for j in 0..6 {
+                let mut dq = DVector::zeros(n);
+                dq[6 * b.body + j] = 1.0;
+                rates.set_column(j, &deflection_rate(&sm.model.bodies, b, &dq));
+            }
+            let mut unit = b.clone();
+            unit.scale = [1.0; 6];
+            BushingRates {
+                body: b.body,
+                rates,
+                base: unit.design_rates(),
+            }
+        })
+        .collect()
+}
+
+/// The unit right-hand sides (columns in `RHS_*` order) of the supported linearised
+/// equilibrium `K x + J^T lambda = F`, `J x = G`: generalised forces `F` (n rows) and
+/// prescribed constraint motions `G` (m rows: the supports' travel).
+fn right_hand_sides(sm: &SuspensionModel) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = sm.model.n_dof();
+    let m = sm.model.n_constraints();
+    let t = sm.track_m;
+    let mut f = DMatrix::zeros(n, N_RHS);
+    let mut g = DMatrix::zeros(m, N_RHS);
+    for (ci, c) in sm.corners.iter().enumerate() {
+        let row = sm.constraint_row(sm.supports[ci]);
+        // Roll: z_left = -t/2, z_right = +t/2 per unit phi; travel: +1 both.
+        g[(row, RHS_ROLL)] = -c.side.sign() * 0.5 * t;
+        g[(row, RHS_TRAVEL)] = 1.0;
+        let k = 6 * c.knuckle;
+        let a = c.contact_patch - c.wheel_centre;
+        let mut put = |col: usize, force: Vector3<f64>, lever: Vector3<f64>| {
+            let moment = lever.cross(&force);
+            for j in 0..3 {
+                f[(k + j, col)] += force[j];
+                f[(k + 3 + j, col)] += moment[j];
+            }
+        };
+        put(RHS_FY, Vector3::y(), a);
+        put(RHS_FX_CP, Vector3::x(), a);
+        put(RHS_FX_WC, Vector3::x(), Vector3::zeros());
+        f[(k + 5, RHS_MZ)] += 1.0;
+    }
+    (f, g)
+}
+
+/// The coefficient functionals (columns in [`AxleCoefficients::NAMES`] order): each
+/// coefficient is `L^T x + M^T lambda` for the solution `(x, lambda)` of its right-hand side;
+/// `L` reads the knuckles' rotations (n rows), `M` the supports' multipliers (m rows).
+fn functionals(sm: &SuspensionModel) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = sm.model.n_dof();
+    let m = sm.model.n_constraints();
+    let t = sm.track_m;
+    let mut l = DMatrix::zeros(n, AxleCoefficients::COUNT);
+    let mut mu = DMatrix::zeros(m, AxleCoefficients::COUNT);
+    for (ci, c) in sm.corners.iter().enumerate() {
+        let sign = c.side.sign();
+        let (gt, gc) = toe_camber_gradients(&c.spin_axis, c.side);
+        let k = 6 * c.knuckle + 3;
+        // The support force on the wheel is dFz = -dlambda.
+        let row = sm.constraint_row(sm.supports[ci]);
+        // 0 roll stiffness: -(t/2)(dFz_l - dFz_r).
+        mu[(row, 0)] += (t / 2.0) * sign;
+        // 1 roll centre: t (dFz_r - dFz_l) / 4.
+        mu[(row, 1)] += t / 4.0 * sign;
+        // 9 wheel rate: mean dFz.
+        mu[(row, 9)] += -0.5;
+        for j in 0..3 {
+            // steer delta = -sign toe; mean over two wheels.
+            let steer = -sign * 0.5 * gt[j];
+            // inclination gamma = sign camber.
+            let incl = sign * 0.5 * gc[j];
+            let toe = 0.5 * gt[j];
+            l[(k + j, 2)] += steer;
+            l[(k + j, 3)] += incl;
+            l[(k + j, 4)] += steer;
+            l[(k + j, 5)] += incl;
+            l[(k + j, 6)] += steer;
+            l[(k + j, 7)] += toe;
+            l[(k + j, 8)] += toe;
+        }
+    }
+    (l, mu)
 }
 
 /// The axle model of one axle of a resolved vehicle (both sides, anti-roll bar, rig supports).
@@ -540,29 +533,19 @@ pub fn axle_model(
 }
 
 /// The K&C coefficients of `model` with bushing stiffness scale factors `scales` (one row
-/// `[x, y, z, rx, ry, rz]` per bushing of the axle, both sides alike).
-///
-/// Uses faer's LU: at the real size (a 52x52 KKT matrix for the front axle, 6 right-hand
-/// sides) it is about 20 % faster than nalgebra's in the criterion bench
-/// (`coefficients/both_axles`: 131 us vs 165 us), though nalgebra factorises a single 52x52
-/// matrix slightly faster (27 us vs 33 us); Newton's single-right-hand-side steps use nalgebra.
+/// `[x, y, z, rx, ry, rz]` per bushing of the axle, both sides alike): [`AxleModel::coefficients`].
 pub fn axle_coefficients(
     model: &AxleModel,
     scales: &[[f64; 6]],
 ) -> Result<AxleCoefficients, Error> {
-    model.coefficients(scales, LinearSolver::Faer)
+    model.coefficients(scales)
 }
 
-/// The coefficients and their derivatives with respect to every bushing stiffness.
+/// The coefficients and their derivatives with respect to every bushing stiffness:
+/// [`AxleModel::coefficient_derivatives`].
 pub fn coefficient_derivatives(
     model: &AxleModel,
     scales: &[[f64; 6]],
 ) -> Result<(AxleCoefficients, Vec<BushingDerivative>), Error> {
-    model.coefficient_derivatives(scales, LinearSolver::Faer)
-}
-
-/// Factorise a dense matrix with `solver` (the LU of Newton and of the K&C system; public for
-/// the benchmarks that compare the two back ends at the real size).
-pub fn lu_factorise(a: &DMatrix<f64>, solver: LinearSolver) -> Result<(), Error> {
-    Factor::new(a.clone(), solver).map(|_| ())
+    model.coefficient_derivatives(scales)
 }

@@ -67,6 +67,7 @@ pub mod curves;
 pub mod error;
 pub mod figure_data;
 pub mod model;
+pub mod reduction;
 pub mod so3;
 pub mod solver;
 pub mod suspension;

@@ -3,12 +3,19 @@
 //! Unknowns: the generalised coordinates of every body and the constraint multipliers. Each
 //! iteration solves
 //! `[[K_T, J^T], [J, 0]] [dq; dlambda] = -[r + J^T lambda; g]`
-//! with a dense LU (partial pivoting), then updates `t += dt`, `R <- exp([dxi]x) R`,
+//! with nalgebra's dense LU (partial pivoting), then updates `t += dt`, `R <- exp([dxi]x) R`,
 //! `lambda += dlambda`. The constraint rows are scaled by a typical stiffness so that both
 //! blocks have comparable magnitudes (`J' = s J`, `lambda' = lambda / s`), which the pivoting
 //! needs. Convergence: the force residual (moments divided by the model's length scale) below
 //! `force_tolerance` times the force scale of the problem, and the constraints below
 //! `constraint_tolerance_m`.
+//!
+//! The KKT matrix changes at every iteration (its Jacobian with the state), so the K&C path's
+//! null-space reduction ([`crate::reduction`]) does not pay here; the one LU per step is
+//! nalgebra's. Measured at the reference front axle's size (52 x 52, criterion, load average 11
+//! on 2 cores): nalgebra 32 us, faer 24 us. faer's LU is the faster one at this size; Newton
+//! keeps nalgebra's because its solutions are the figures' and sweeps' numbers, which a
+//! change of LU would move at round-off level.
 //!
 //! # References
 //! Nocedal & Wright, *Numerical Optimization*, 2nd ed. (2006), section 18.1 (Newton's method on

@@ -20,7 +20,7 @@
 //! roll model and are not used.
 
 use kandc_bushing::Direction;
-use kandc_compliance::coefficients::{AxleCoefficients, AxleModel, LinearSolver};
+use kandc_compliance::coefficients::{AxleCoefficients, AxleModel};
 use kandc_compliance::suspension::from_vehicle::suspension_input;
 use kandc_compliance::suspension::{Joints, Layout, SuspensionModel};
 use kandc_compliance::vehicle::{Axle, ResolvedVehicle, parse_vehicle};
@@ -139,11 +139,11 @@ impl ComplianceKc {
         let (f, r) = self.split(scales)?;
         let cf = self
             .front
-            .coefficients(&f, LinearSolver::Nalgebra)
+            .coefficients(&f)
             .map_err(compliance_error("front axle coefficients"))?;
         let cr = self
             .rear
-            .coefficients(&r, LinearSolver::Nalgebra)
+            .coefficients(&r)
             .map_err(compliance_error("rear axle coefficients"))?;
         Ok((cf, cr))
     }
@@ -171,11 +171,11 @@ impl KcModel for ComplianceKc {
         let unit_r = self.rear.unit_scales();
         let (cf, df) = self
             .front
-            .coefficient_derivatives(&unit_f, LinearSolver::Nalgebra)
+            .coefficient_derivatives(&unit_f)
             .map_err(compliance_error("front coefficient derivatives"))?;
         let (cr, dr) = self
             .rear
-            .coefficient_derivatives(&unit_r, LinearSolver::Nalgebra)
+            .coefficient_derivatives(&unit_r)
             .map_err(compliance_error("rear coefficient derivatives"))?;
         let mut out = Vec::with_capacity(self.ids.len());
         // The compliance crate lists bushings x directions in the same order as `ids`.

@@ -6,7 +6,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use kandc_compliance::coefficients::{LinearSolver, axle_model};
+use kandc_compliance::coefficients::axle_model;
 use kandc_compliance::curves::{LoadKind, LoadMode, range_values, sweep};
 use kandc_compliance::solver::SolverSettings;
 use kandc_compliance::suspension::from_vehicle::suspension_input;
@@ -99,7 +99,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     if args.matrix {
         let m = axle_model(&resolved, axle).map_err(Failure::compute)?;
         let c = m
-            .wheel_centre_compliance(&m.unit_scales(), LinearSolver::Nalgebra)
+            .wheel_centre_compliance(&m.unit_scales())
             .map_err(Failure::compute)?;
         let sides = ["left", "right"];
         let load = ["fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm"];

@@ -203,6 +203,18 @@ impl SuspensionModel {
     /// bushing of [`SuspensionModel::bushing_names`], on both sides, directions
     /// `[x, y, z, rx, ry, rz]`.
     pub fn set_scales(&mut self, scales: &[[f64; 6]]) -> Result<(), Error> {
+        self.check_scales(scales)?;
+        for c in &self.corners {
+            for (i, row) in scales.iter().enumerate() {
+                self.model.bushings[c.first_bushing + i].scale = *row;
+            }
+        }
+        Ok(())
+    }
+
+    /// Check stiffness scale factors for [`SuspensionModel::set_scales`]: one row per bushing
+    /// of [`SuspensionModel::bushing_names`], every factor finite and greater than zero.
+    pub fn check_scales(&self, scales: &[[f64; 6]]) -> Result<(), Error> {
         let n = self.bushing_names.len();
         if scales.len() != n {
             return Err(Error::ScaleCount {
@@ -215,15 +227,10 @@ impl SuspensionModel {
                 if !(v.is_finite() && *v > 0.0) {
                     return Err(Error::BadScale {
                         bushing: self.bushing_names[i].clone(),
-                        direction: ["x", "y", "z", "tx", "ty", "tz"][d].to_owned(),
+                        direction: kandc_bushing::Direction::ALL[d].short_name().to_owned(),
                         value: *v,
                     });
                 }
-            }
-        }
-        for c in &self.corners {
-            for (i, row) in scales.iter().enumerate() {
-                self.model.bushings[c.first_bushing + i].scale = *row;
             }
         }
         Ok(())

@@ -33,7 +33,18 @@ fn frame_by_hand(axis: &Vector3<f64>) -> Matrix3<f64> {
 /// Unit axes with |z| from 0 to 1, both signs, at several azimuths, and exactly vertical.
 fn axes() -> Vec<Vector3<f64>> {
     let mut out = vec![Vector3::z(), -Vector3::z()];
-    for z in [0.0_f64, 0.3, 0.6, 0.85, 0.9, 0.93, 0.97, 0.995, 0.999_999, 1.0 - 1e-12] {
+    for z in [
+        0.0_f64,
+        0.3,
+        0.6,
+        0.85,
+        0.9,
+        0.93,
+        0.97,
+        0.995,
+        0.999_999,
+        1.0 - 1e-12,
+    ] {
         for azimuth_deg in [0.0_f64, 35.0, 90.0, 200.0, 290.0] {
             let (s, c) = azimuth_deg.to_radians().sin_cos();
             let h = (1.0 - z * z).sqrt();
@@ -92,8 +103,14 @@ fn assert_blocks_eq(got: &DMatrix<f64>, want: &DMatrix<f64>, what: &str) {
         }
     }
     // No coupling between translation and rotation about the bush centre.
-    assert!(got.view((0, 3), (3, 3)).amax() <= 1e-12 * want.amax(), "{what}");
-    assert!(got.view((3, 0), (3, 3)).amax() <= 1e-12 * want.amax(), "{what}");
+    assert!(
+        got.view((0, 3), (3, 3)).amax() <= 1e-12 * want.amax(),
+        "{what}"
+    );
+    assert!(
+        got.view((3, 0), (3, 3)).amax() <= 1e-12 * want.amax(),
+        "{what}"
+    );
 }
 
 #[test]
@@ -122,7 +139,11 @@ fn kc_deflection_rates_give_the_same_global_stiffness() {
         });
         let d = DMatrix::from_diagonal(&DVector::from_fn(6, |i, _| K[i] * scale[i]));
         let k = rates.transpose() * d * &rates;
-        assert_blocks_eq(&k, &expected_global(&axis, scale), &format!("axis {axis:?}"));
+        assert_blocks_eq(
+            &k,
+            &expected_global(&axis, scale),
+            &format!("axis {axis:?}"),
+        );
     }
 }
 

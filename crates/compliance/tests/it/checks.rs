@@ -5,7 +5,6 @@
 use approx::assert_relative_eq;
 use kandc_compliance::alignment::toe_camber;
 use kandc_compliance::assembly::{assemble, elastic_energy};
-use kandc_compliance::coefficients::LinearSolver;
 use kandc_compliance::curves::{LoadKind, LoadMode, load_case, solve_load_case, sweep};
 use kandc_compliance::model::{Constraint, Load};
 use kandc_compliance::solver::{
@@ -108,7 +107,7 @@ fn small_loads_are_linear_antisymmetric_and_match_the_coefficients() {
     for axle in [Axle::Front, Axle::Rear] {
         let m = model(axle, Layout::Axle);
         let c = axle_model(axle)
-            .coefficients(&axle_model(axle).unit_scales(), LinearSolver::Nalgebra)
+            .coefficients(&axle_model(axle).unit_scales())
             .unwrap();
         let toe = |kind, v: f64| {
             let eq =
@@ -205,9 +204,7 @@ fn stiffness_is_symmetric_and_compliance_matches_nonlinear_solves() {
             kkt.amax()
         );
         let am = axle_model(axle);
-        let c = am
-            .wheel_compliance_6x6(&am.unit_scales(), LinearSolver::Nalgebra)
-            .unwrap();
+        let c = am.wheel_compliance_6x6(&am.unit_scales()).unwrap();
         // The same by non-linear solves: supports removed, design support forces as dead loads.
         let mut free = m.clone();
         let fz = m.support_forces(&m.design);

@@ -2,7 +2,7 @@
 //! stiffness against central finite differences of the coefficients.
 
 use approx::assert_relative_eq;
-use kandc_compliance::coefficients::{AxleCoefficients, LinearSolver};
+use kandc_compliance::coefficients::AxleCoefficients;
 use kandc_compliance::vehicle::Axle;
 
 use super::common::axle_model;
@@ -12,10 +12,8 @@ fn adjoint_derivatives_match_central_differences() {
     for axle in [Axle::Front, Axle::Rear] {
         let m = axle_model(axle);
         let base = m.unit_scales();
-        let (c0, d) = m
-            .coefficient_derivatives(&base, LinearSolver::Nalgebra)
-            .unwrap();
-        assert_eq!(c0, m.coefficients(&base, LinearSolver::Nalgebra).unwrap());
+        let (c0, d) = m.coefficient_derivatives(&base).unwrap();
+        assert_eq!(c0, m.coefficients(&base).unwrap());
         assert_eq!(d.len(), 6 * base.len());
         let h = 1e-4;
         for (idx, der) in d.iter().enumerate() {
@@ -23,7 +21,7 @@ fn adjoint_derivatives_match_central_differences() {
             let eval = |f: f64| {
                 let mut s = base.clone();
                 s[b][dir] = f;
-                m.coefficients(&s, LinearSolver::Faer).unwrap().values()
+                m.coefficients(&s).unwrap().values()
             };
             let (p, q) = (eval(1.0 + h), eval(1.0 - h));
             for c in 0..AxleCoefficients::COUNT {

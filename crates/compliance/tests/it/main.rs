@@ -6,4 +6,5 @@ mod closed_form;
 mod common;
 mod derivatives;
 mod figures;
+mod null_space;
 mod tangent;

@@ -4,7 +4,7 @@
 //! snapshots.
 
 use approx::assert_relative_eq;
-use kandc_compliance::coefficients::{LinearSolver, axle_model};
+use kandc_compliance::coefficients::axle_model;
 use kandc_compliance::vehicle::Axle;
 use kandc_study::figures::{
     Figure, FigureContext, Panel, Series, fig11, fig12, fig14, fig15, fig16, fig17, fig18, fig19,
@@ -52,8 +52,7 @@ fn snapshot(fig: &Figure, what: &str) {
 fn coefficients(axle: Axle) -> kandc_compliance::coefficients::AxleCoefficients {
     let v = resolved_vehicle(&FigureContext::reference(), "test").unwrap();
     let m = axle_model(&v, axle).unwrap();
-    m.coefficients(&m.unit_scales(), LinearSolver::Nalgebra)
-        .unwrap()
+    m.coefficients(&m.unit_scales()).unwrap()
 }
 
 /// The lateral-force toe and camber slopes at 0 N (central difference over ±250 N, deg/N)
