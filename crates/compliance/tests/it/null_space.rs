@@ -34,9 +34,9 @@ fn null_space_coefficients_equal_the_full_kkt_solution() {
             true,
         );
         let (kkt, s) = kkt_matrix(&a.tangent, &a.jacobian);
+        let size = kkt.nrows();
         let lu = kkt.lu();
         let n = sm.model.n_dof();
-        let size = kkt.nrows();
         let t = sm.track_m;
         let rows: Vec<usize> = sm
             .supports
