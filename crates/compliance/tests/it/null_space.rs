@@ -76,7 +76,7 @@ fn null_space_coefficients_equal_the_full_kkt_solution() {
         let (fz, _) = read(&lu.solve(&travel).unwrap());
         assert_relative_eq!(
             c.wheel_rate_n_per_m,
-            (fz[0] + fz[1]) / 2.0,
+            f64::midpoint(fz[0], fz[1]),
             max_relative = 1e-10
         );
         // A unit lateral force at each contact patch.
