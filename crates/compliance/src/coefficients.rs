@@ -157,12 +157,12 @@ pub struct BushingDerivative {
 /// that one factor.
 ///
 /// The linear solver is chosen by measurement (criterion, `kandc-benches` `compliance` bench,
-/// reference front axle, one run at load average 11 on 2 cores): the 20 x 20 reduced stiffness
-/// is factorised in 2.0 us by nalgebra's Cholesky, 3.1 us by faer's, 2.7 us by nalgebra's LU and
-/// 6.8 us by faer's; the LU of the full 52 x 52 KKT matrix, which the former path factorised per
-/// evaluation, takes 32 us (nalgebra) or 24 us (faer). Both axles' coefficients took 163 us
-/// (nalgebra LU of the KKT system) or 133 us (faer) and take 52 us; with the derivatives, 258 or
-/// 166 us before and 89 us now.
+/// reference front axle, load average 3.5 on 2 cores): the 20 x 20 reduced stiffness is
+/// factorised in 1.15 us by nalgebra's Cholesky, 1.45-1.65 us by faer's, 1.30-1.47 us by
+/// nalgebra's LU and 2.8-3.0 us by faer's; the LU of the full 52 x 52 KKT matrix, which the
+/// former path factorised per evaluation, takes 12-14 us with either library. Both axles'
+/// coefficients took 90 us (nalgebra LU of the KKT system) or 50 us (faer) and take 15 us;
+/// with the derivatives, 121 or 60 us before and 30 us now (same session).
 #[derive(Debug, Clone)]
 pub struct AxleModel {
     /// The whole axle (left, right, anti-roll bar, rig supports) at design.

@@ -12,10 +12,8 @@
 //!
 //! The KKT matrix changes at every iteration (its Jacobian with the state), so the K&C path's
 //! null-space reduction ([`crate::reduction`]) does not pay here; the one LU per step is
-//! nalgebra's. Measured at the reference front axle's size (52 x 52, criterion, load average 11
-//! on 2 cores): nalgebra 32 us, faer 24 us. faer's LU is the faster one at this size; Newton
-//! keeps nalgebra's because its solutions are the figures' and sweeps' numbers, which a
-//! change of LU would move at round-off level.
+//! nalgebra's. Measured at the reference front axle's size (52 x 52, criterion, load average
+//! 3.5 on 2 cores, two runs): nalgebra 11.8-13.0 us, faer 13.6-14.6 us.
 //!
 //! # References
 //! Nocedal & Wright, *Numerical Optimization*, 2nd ed. (2006), section 18.1 (Newton's method on
