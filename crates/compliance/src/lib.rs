@@ -31,23 +31,17 @@
 //! `F / k_radial` (the bush axis is along x, so z is a radial direction).
 //! ```
 //! use approx::assert_relative_eq;
-//! use kandc_compliance::model::{Bushing, Load, Model, bush_frame};
+//! use kandc_bushing::{Bushing6, LocalStiffness};
+//! use kandc_compliance::model::{Bushing, Load, Model};
 //! use kandc_compliance::solver::{Equilibrium, SolverSettings, solve_equilibrium};
 //! use nalgebra::{Point3, Vector3};
 //!
 //! let (k_axial, k_radial, k_torsion, k_conical) = (3e5, 2e6, 150.0, 450.0);
 //! let mut model = Model { length_scale_m: 0.2, ..Model::default() };
 //! let arm = model.add_body("arm", Point3::origin());
-//! model.bushings.push(Bushing {
-//!     name: "pivot".to_owned(),
-//!     body: arm,
-//!     at: Point3::origin(),
-//!     frame: bush_frame(&Vector3::x()),
-//!     stiffness: [k_axial, k_radial, k_radial, k_torsion, k_conical, k_conical],
-//!     scale: [1.0; 6],
-//!     preload: [0.0; 6],
-//!     curves: None,
-//! });
+//! let k = LocalStiffness::from_array([k_axial, k_radial, k_radial, k_torsion, k_conical, k_conical]);
+//! let element = Bushing6::from_axis(k, &Vector3::x()).expect("a unit axis");
+//! model.bushings.push(Bushing::new("pivot", arm, Point3::origin(), element));
 //! let load = Load { body: arm, at: Point3::origin(), force: Vector3::new(0.0, 0.0, 500.0), moment: Vector3::zeros() };
 //! let eq = solve_equilibrium(&model, &[load], &Equilibrium::design(&model), &SolverSettings::default())?;
 //! // 500 N / 2e6 N/m = 0.25 mm up.
@@ -60,7 +54,7 @@
 //! at the contact patch or the wheel centre, the contact patch is a point of the wheel carrier,
 //! the wheel does not roll), no steering input (the rack is fixed), no compliance of the body,
 //! the arms or the tie rod (rigid bodies and ideal joints). A bushing element takes
-//! `kandc_bushing` non-linear tables per direction ([`model::Bushing::curves`]). The static bushing
+//! `kandc_bushing` non-linear tables per direction ([`model::Bushing::element`]). The static bushing
 //! loads at design are distributed by stiffness once and kept under stiffness variants (see
 //! [`suspension`]).
 //!
@@ -79,6 +73,7 @@ pub mod coefficients;
 pub mod curves;
 pub mod error;
 pub mod model;
+pub mod reduction;
 pub mod so3;
 pub mod solver;
 pub mod suspension;

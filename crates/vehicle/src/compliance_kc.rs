@@ -6,7 +6,7 @@
 //! them: see [`crate::params`] for the fields the handling model takes from elsewhere.
 
 use kandc_bushing::Direction;
-use kandc_compliance::coefficients::{AxleModel, LinearSolver};
+use kandc_compliance::coefficients::AxleModel;
 use kandc_kinematics::{AxleKc, VehicleKc};
 
 use crate::error::Error;
@@ -107,11 +107,11 @@ impl KcModel for ComplianceKc {
         let (f, r) = self.split(scales)?;
         let front = self
             .front
-            .coefficients(&f, LinearSolver::Nalgebra)
+            .coefficients(&f)
             .map_err(Error::compliance("front axle coefficients"))?;
         let rear = self
             .rear
-            .coefficients(&r, LinearSolver::Nalgebra)
+            .coefficients(&r)
             .map_err(Error::compliance("rear axle coefficients"))?;
         Ok(VehicleKc { front, rear })
     }
@@ -121,11 +121,11 @@ impl KcModel for ComplianceKc {
         let unit_r = self.rear.unit_scales();
         let (cf, df) = self
             .front
-            .coefficient_derivatives(&unit_f, LinearSolver::Nalgebra)
+            .coefficient_derivatives(&unit_f)
             .map_err(Error::compliance("front coefficient derivatives"))?;
         let (cr, dr) = self
             .rear
-            .coefficient_derivatives(&unit_r, LinearSolver::Nalgebra)
+            .coefficient_derivatives(&unit_r)
             .map_err(Error::compliance("rear coefficient derivatives"))?;
         let mut out = Vec::with_capacity(self.ids.len());
         // The compliance crate lists bushings x directions in the same order as `ids`.

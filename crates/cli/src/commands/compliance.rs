@@ -5,7 +5,6 @@
 
 use std::path::PathBuf;
 
-use kandc_compliance::coefficients::LinearSolver;
 use kandc_compliance::curves::{LoadKind, LoadMode, sweep};
 use kandc_compliance::solver::SolverSettings;
 use kandc_compliance::suspension::{Joints, Layout};
@@ -109,7 +108,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     if args.matrix {
         let m = axle_model(&resolved, axle).map_err(Failure::vehicle)?;
         let c = m
-            .wheel_centre_compliance(&m.unit_scales(), LinearSolver::Nalgebra)
+            .wheel_centre_compliance(&m.unit_scales())
             .map_err(Failure::compute)?;
         let sides = ["left", "right"];
         let load = ["fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm"];

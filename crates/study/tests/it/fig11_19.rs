@@ -4,7 +4,6 @@
 //! snapshots.
 
 use approx::assert_relative_eq;
-use kandc_compliance::coefficients::LinearSolver;
 use kandc_study::figures::{
     Figure, Panel, Series, fig11, fig12, fig14, fig15, fig16, fig17, fig18, fig19, to_csv,
 };
@@ -52,8 +51,7 @@ fn snapshot(fig: &Figure, what: &str) {
 fn coefficients(axle: Axle) -> kandc_kinematics::AxleKc {
     let v = crate::reference_ctx().resolved().clone();
     let m = axle_model(&v, axle).unwrap();
-    m.coefficients(&m.unit_scales(), LinearSolver::Nalgebra)
-        .unwrap()
+    m.coefficients(&m.unit_scales()).unwrap()
 }
 
 /// The lateral-force toe and camber slopes at 0 N (central difference over ±250 N, deg/N)
