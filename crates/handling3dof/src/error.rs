@@ -66,6 +66,17 @@ pub enum Error {
         lat_acc_m_per_s2: f64,
     },
 
+    /// An iterative method did not reach its tolerance within its bound on iterations.
+    #[error("{method} did not converge in {iterations} iterations (residual {residual:.3e})")]
+    NoConvergence {
+        /// Which method.
+        method: &'static str,
+        /// The bound that was reached.
+        iterations: usize,
+        /// The last residual (in the method's own unit), or the last step.
+        residual: f64,
+    },
+
     /// The inner wheel of an axle leaves the ground (vertical load not positive).
     #[error(
         "{axle} inner wheel lifts at lateral acceleration {lat_acc_m_per_s2:.3} m/s^2 (load {load_n:.1} N)"

@@ -86,6 +86,7 @@ pub mod frf;
 pub mod model;
 pub mod objectives;
 pub mod params;
+mod peak;
 pub mod sim;
 pub mod steady;
 pub mod tf;

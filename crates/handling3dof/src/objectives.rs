@@ -17,12 +17,17 @@
 //! f3 as a lateral-acceleration gain, and f5/f6 as raw phase angles); we follow SPEC.md, which
 //! takes the quantities named in Tables 2-3 and plotted in Figs 34-39.
 //!
-//! f3/f4: the gain is sampled on a grid over the band and the best sample refined by
-//! golden-section search to 1e-7 Hz. When the gain has no interior peak because it falls from
-//! 0 Hz (a heavily damped yaw mode), the maximum is the steady-state gain, f4 = 0 Hz, and
-//! [`PeakLocation::AtZero`] says so; this is the continuous limit of a resonance peak that moves
-//! to 0 Hz as the damping grows. A peak at the upper band edge is reported as
-//! [`PeakLocation::AtBandEdge`] with f4 the band edge.
+//! f3/f4: the maximum of the yaw-rate gain over the band `[0, peak_band_max_hz]` and its
+//! frequency, located exactly: `|H(j omega)|^2` is a rational function of `omega^2`, its
+//! interior stationary points are the real roots of a polynomial (the derivative's
+//! numerator), found to machine precision by a bracketed root finder, and the maximum is the
+//! largest gain among them and the band's two ends (the private module `peak` has the
+//! derivation). f4 is therefore a smooth function of the parameters wherever the peak is an
+//! interior resonance, and can be differenced with any small step. When the gain has no
+//! interior peak because it falls from 0 Hz (a heavily damped yaw mode), the maximum is the
+//! steady-state gain, f4 = 0 Hz, and [`PeakLocation::AtZero`] says so; this is the continuous
+//! limit of a resonance peak that moves to 0 Hz as the damping grows. A gain still rising at
+//! the band's upper edge is reported as [`PeakLocation::AtBandEdge`] with f4 the band edge.
 
 use serde::{Deserialize, Serialize};
 
@@ -30,6 +35,7 @@ use crate::error::{Error, positive};
 use crate::frf::delay_s;
 use crate::model::StateSpace;
 use crate::params::{GRAVITY_M_PER_S2, VehicleParams};
+use crate::peak::{PeakAt, peak};
 use crate::tf::{TransferFunction, TransferFunctions};
 
 /// Where the yaw-rate gain peak was found.
@@ -94,8 +100,6 @@ pub struct ObjectiveSettings {
     /// Upper end of the band searched for the yaw-rate peak (f3, f4), Hz; the lower end is
     /// 0 Hz. 3 Hz, the top of the paper's sweep.
     pub peak_band_max_hz: f64,
-    /// Number of grid points over the band before the golden-section refinement (>= 3).
-    pub peak_grid_points: usize,
 }
 
 impl Default for ObjectiveSettings {
@@ -103,7 +107,6 @@ impl Default for ObjectiveSettings {
         Self {
             eval_freq_hz: 0.5,
             peak_band_max_hz: 3.0,
-            peak_grid_points: 61,
         }
     }
 }
@@ -127,13 +130,6 @@ pub fn objectives_with(p: &VehicleParams, s: &ObjectiveSettings) -> Result<Objec
 pub fn objectives_tf(tfs: &TransferFunctions, s: &ObjectiveSettings) -> Result<Objectives, Error> {
     let fe = positive("eval_freq_hz", s.eval_freq_hz)?;
     let band = positive("peak_band_max_hz", s.peak_band_max_hz)?;
-    if s.peak_grid_points < 3 {
-        return Err(Error::InvalidParameter {
-            name: "peak_grid_points",
-            value: s.peak_grid_points as f64,
-            allowed: "must be at least 3",
-        });
-    }
     let w = 2.0 * std::f64::consts::PI * fe;
     let r = tfs.yaw_rate.eval_jw(w);
     let ay = tfs.lat_acc.eval_jw(w);
@@ -145,7 +141,7 @@ pub fn objectives_tf(tfs: &TransferFunctions, s: &ObjectiveSettings) -> Result<O
     } else {
         0.0
     };
-    let (f4, f3, yaw_peak) = peak(&tfs.yaw_rate, band, s.peak_grid_points);
+    let (f4, f3, yaw_peak) = yaw_peak(&tfs.yaw_rate, band)?;
     let tau_r = delay_s(&tfs.yaw_rate, fe, tfs.yaw_rate.phase_at(fe)?)?;
     let tau_ay = delay_s(&tfs.lat_acc, fe, tfs.lat_acc.phase_at(fe)?)?;
     Ok(Objectives {
@@ -160,61 +156,14 @@ pub fn objectives_tf(tfs: &TransferFunctions, s: &ObjectiveSettings) -> Result<O
 }
 
 /// Peak of `|tf(j 2 pi f)|` over `[0, band]`: (frequency, gain, location).
-pub(crate) fn peak(tf: &TransferFunction, band: f64, n: usize) -> (f64, f64, PeakLocation) {
-    let g2 = |f: f64| tf.eval_jw(2.0 * std::f64::consts::PI * f).norm_sqr();
-    let step = band / ((n - 1) as f64);
-    let mut best = 0;
-    let mut best_val = g2(0.0);
-    for i in 1..n {
-        let v = g2(step * i as f64);
-        if v > best_val {
-            best = i;
-            best_val = v;
-        }
-    }
-    if best == 0 && g2(1e-3 * step) <= best_val {
-        return (0.0, best_val.sqrt(), PeakLocation::AtZero);
-    }
-    let lo = step * best.saturating_sub(1) as f64;
-    let hi = (step * (best + 1) as f64).min(band);
-    let (f, v) = golden_max(&g2, lo, hi, 1e-7);
-    let loc = if best == n - 1 && (band - f) < 1e-6 {
-        PeakLocation::AtBandEdge
-    } else {
-        PeakLocation::Interior
+fn yaw_peak(tf: &TransferFunction, band: f64) -> Result<(f64, f64, PeakLocation), Error> {
+    let pk = peak(tf, band)?;
+    let at = match pk.at {
+        PeakAt::Zero => PeakLocation::AtZero,
+        PeakAt::Interior => PeakLocation::Interior,
+        PeakAt::BandEdge => PeakLocation::AtBandEdge,
     };
-    let (f, v) = if v >= best_val {
-        (f, v)
-    } else {
-        (step * best as f64, best_val)
-    };
-    (f, v.sqrt(), loc)
-}
-
-/// Golden-section search for the maximum of a unimodal `g` on `[lo, hi]` to `tol`.
-fn golden_max(g: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, tol: f64) -> (f64, f64) {
-    let inv_phi = (5.0_f64.sqrt() - 1.0) / 2.0;
-    let mut x1 = hi - inv_phi * (hi - lo);
-    let mut x2 = lo + inv_phi * (hi - lo);
-    let mut g1 = g(x1);
-    let mut g2 = g(x2);
-    while hi - lo > tol {
-        if g1 < g2 {
-            lo = x1;
-            x1 = x2;
-            g1 = g2;
-            x2 = lo + inv_phi * (hi - lo);
-            g2 = g(x2);
-        } else {
-            hi = x2;
-            x2 = x1;
-            g2 = g1;
-            x1 = hi - inv_phi * (hi - lo);
-            g1 = g(x1);
-        }
-    }
-    let x = 0.5 * (lo + hi);
-    (x, g(x))
+    Ok((pk.freq_hz, pk.gain, at))
 }
 
 /// ISO 7401 (lateral transient response, frequency-response method) characteristic values.
@@ -240,7 +189,8 @@ pub fn iso7401_values(p: &VehicleParams) -> Result<Iso7401Values, Error> {
     let tfs = TransferFunctions::from_state_space(&ss);
     tfs.check_stable()?;
     let steady = tfs.yaw_rate.dc_gain();
-    let (f_peak, g_peak, _) = peak(&tfs.yaw_rate, 3.0, 61);
+    let (f_peak, g_peak, _) =
+        yaw_peak(&tfs.yaw_rate, ObjectiveSettings::default().peak_band_max_hz)?;
     let deg = 180.0 / std::f64::consts::PI;
     Ok(Iso7401Values {
         steady_yaw_rate_gain_per_s: steady,
@@ -250,40 +200,4 @@ pub fn iso7401_values(p: &VehicleParams) -> Result<Iso7401Values, Error> {
         yaw_rate_phase_lag_1hz_deg: -tfs.yaw_rate.phase_at(1.0)? * deg,
         lat_acc_phase_lag_1hz_deg: -tfs.lat_acc.phase_at(1.0)? * deg,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn peak_of_a_second_order_system_in_closed_form() {
-        // w_n^2 / (s^2 + 2 zeta w_n s + w_n^2): peak at w_n sqrt(1 - 2 zeta^2),
-        // gain 1 / (2 zeta sqrt(1 - zeta^2)).
-        let wn = 2.0 * std::f64::consts::PI * 1.2;
-        let z = 0.3_f64;
-        let tf = TransferFunction {
-            num: [wn * wn, 0.0, 0.0, 0.0, 0.0],
-            den: [wn * wn, 2.0 * z * wn, 1.0, 0.0, 0.0],
-        };
-        let (f, g, loc) = peak(&tf, 3.0, 61);
-        assert_eq!(loc, PeakLocation::Interior);
-        let f_exact = 1.2 * (1.0 - 2.0 * z * z).sqrt();
-        assert!((f - f_exact).abs() < 1e-6, "{f} vs {f_exact}");
-        let g_exact = 1.0 / (2.0 * z * (1.0 - z * z).sqrt());
-        assert!((g - g_exact).abs() < 1e-9 * g_exact);
-    }
-
-    #[test]
-    fn overdamped_system_has_its_peak_at_zero() {
-        // zeta = 0.8 > 1/sqrt(2): no resonance.
-        let wn = 2.0 * std::f64::consts::PI;
-        let tf = TransferFunction {
-            num: [wn * wn, 0.0, 0.0, 0.0, 0.0],
-            den: [wn * wn, 1.6 * wn, 1.0, 0.0, 0.0],
-        };
-        let (f, g, loc) = peak(&tf, 3.0, 61);
-        assert_eq!(loc, PeakLocation::AtZero);
-        assert!(f == 0.0 && (g - 1.0).abs() < 1e-12);
-    }
 }
