@@ -36,7 +36,7 @@
 
 #![allow(non_snake_case)]
 
-use nalgebra::{Matrix4, RowVector4, Vector4};
+use nalgebra::{Complex, Matrix4, RowVector4, Vector4};
 
 use crate::error::Error;
 use crate::params::{GRAVITY_M_PER_S2, VehicleParams};
@@ -64,6 +64,65 @@ pub struct StateSpace {
     pub d: Vector4<f64>,
     /// Speed, m/s (kept for error messages and delays).
     pub speed_m_per_s: f64,
+    /// The masses, inertias and roll stiffness that weigh the state in the energy of a motion.
+    pub energy: EnergyWeights,
+}
+
+/// The weights of the mechanical energy of a motion of the model, by coordinates.
+///
+/// The motion's velocities are the lateral velocity `v = V beta`, the yaw rate `r` and the
+/// roll rate `p`; to second order the kinetic energy is the quadratic form of the equations'
+/// (symmetric) mass matrix, and the potential energy that of the roll angle with the net roll
+/// stiffness (springs and bars less gravity's `m_s g h_s`):
+///
+/// ```text
+/// T = 1/2 (m v^2 + I_z r^2 + I_phi p^2) - m_s h_s v p - I_xz r p,   U = 1/2 (K_phi - m_s g h_s) phi^2.
+/// ```
+///
+/// For a harmonic motion with complex amplitudes the time averages are a quarter of the
+/// squared moduli times the weights (`<T> = 1/4 q'^H M q'`, `<U> = 1/4 q^H K q`; Meirovitch,
+/// *Fundamentals of Vibrations*, McGraw-Hill 2001, ch. 2 and 7). The diagonal terms split them
+/// by coordinates: the yaw/sideslip coordinates hold `1/4 (m |v|^2 + I_z |r|^2)` (the tyre
+/// forces are not conservative: no potential energy), the roll coordinates
+/// `1/4 (I_phi |p|^2 + (K_phi - m_s g h_s) |phi|^2)`; the coupling terms belong to neither.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnergyWeights {
+    /// Whole-vehicle mass `m`, kg.
+    pub mass_kg: f64,
+    /// Yaw inertia `I_z`, kg m^2.
+    pub yaw_inertia_kg_m2: f64,
+    /// Roll inertia about the roll axis `I_phi`, kg m^2.
+    pub roll_inertia_kg_m2: f64,
+    /// Net roll stiffness `K_phi - m_s g h_s`, N m/rad.
+    pub net_roll_stiffness_n_m_per_rad: f64,
+}
+
+/// The time-averaged mechanical energy of a harmonic motion split by coordinates
+/// ([`EnergyWeights`]), J per unit amplitude squared.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeEnergy {
+    /// `1/4 (m |V beta|^2 + I_z |r|^2)`, J.
+    pub yaw_sideslip: f64,
+    /// `1/4 (I_phi |p|^2 + (K_phi - m_s g h_s) |phi|^2)`, J.
+    pub roll: f64,
+}
+
+impl EnergyWeights {
+    /// The yaw/sideslip and roll parts of the time-averaged energy of the motion with state
+    /// amplitudes `x` (`[beta, r, phi, p]`, rad, rad/s, rad, rad/s) at speed `speed_m_per_s`.
+    #[must_use]
+    pub fn split(&self, x: &Vector4<Complex<f64>>, speed_m_per_s: f64) -> ModeEnergy {
+        let v = x[STATE_SIDESLIP].norm() * speed_m_per_s;
+        let r = x[STATE_YAW_RATE].norm();
+        let phi = x[STATE_ROLL].norm();
+        let p = x[STATE_ROLL_RATE].norm();
+        ModeEnergy {
+            yaw_sideslip: 0.25 * (self.mass_kg * v * v + self.yaw_inertia_kg_m2 * r * r),
+            roll: 0.25
+                * (self.roll_inertia_kg_m2 * p * p
+                    + self.net_roll_stiffness_n_m_per_rad * phi * phi),
+        }
+    }
 }
 
 /// Output index of yaw rate `r` (rad/s).
@@ -154,6 +213,12 @@ impl StateSpace {
             c,
             d,
             speed_m_per_s: v,
+            energy: EnergyWeights {
+                mass_kg: m,
+                yaw_inertia_kg_m2: iz,
+                roll_inertia_kg_m2: iphi,
+                net_roll_stiffness_n_m_per_rad: k_eff,
+            },
         })
     }
 

@@ -418,6 +418,12 @@ mod tests {
             c: Matrix4::identity(),
             d: Vector4::zeros(),
             speed_m_per_s: 1.0,
+            energy: crate::model::EnergyWeights {
+                mass_kg: 1.0,
+                yaw_inertia_kg_m2: 1.0,
+                roll_inertia_kg_m2: 1.0,
+                net_roll_stiffness_n_m_per_rad: 1.0,
+            },
         };
         let h = 1e-3;
         let d = Discrete::new(&ss, h).unwrap();

@@ -15,7 +15,7 @@
 
 mod angle;
 
-use nalgebra::{Complex, Matrix4, Vector4};
+use nalgebra::{Complex, Matrix4, Schur, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
@@ -322,7 +322,7 @@ impl TransferFunctions {
             Ok(())
         } else {
             // Name the offending eigenvalue.
-            let roots = quartic_roots(&d);
+            let roots = quartic_roots(&d)?;
             let worst = roots
                 .iter()
                 .copied()
@@ -337,8 +337,23 @@ impl TransferFunctions {
     }
 }
 
+/// Bound on the QR sweeps of one eigenvalue computation (LAPACK's `dlahqr` allows
+/// `30 max(10, n)`).
+const MAX_SCHUR_ITERATIONS: usize = 300;
+
+/// Eigenvalues of a 4x4 matrix by the real Schur form, bounded by [`MAX_SCHUR_ITERATIONS`].
+fn eigenvalues(m: Matrix4<f64>) -> Result<Vector4<Complex<f64>>, Error> {
+    Schur::try_new(m, f64::EPSILON, MAX_SCHUR_ITERATIONS)
+        .map(|s| s.complex_eigenvalues())
+        .ok_or(Error::NoConvergence {
+            method: "eigenvalues (real Schur form)",
+            iterations: MAX_SCHUR_ITERATIONS,
+            residual: m.norm(),
+        })
+}
+
 /// Roots of a polynomial with ascending coefficients `d` and `d[4] = 1` (companion matrix).
-fn quartic_roots(d: &[f64; 5]) -> Vec<Complex<f64>> {
+fn quartic_roots(d: &[f64; 5]) -> Result<Vector4<Complex<f64>>, Error> {
     #[rustfmt::skip]
     let comp = Matrix4::new(
         -d[3], -d[2], -d[1], -d[0],
@@ -346,7 +361,7 @@ fn quartic_roots(d: &[f64; 5]) -> Vec<Complex<f64>> {
         0.0,   1.0,   0.0,   0.0,
         0.0,   0.0,   1.0,   0.0,
     );
-    comp.complex_eigenvalues().iter().copied().collect()
+    eigenvalues(comp)
 }
 
 /// Which motion a mode mainly is.
@@ -372,14 +387,23 @@ pub struct Mode {
     /// Damping ratio `-Re(lambda) / |lambda|` (1 or more for a real eigenvalue: reported as
     /// `-sign(Re lambda)`, i.e. 1 for a stable real mode).
     pub damping_ratio: f64,
-    /// Yaw/sideslip or roll, from the eigenvector (angles `beta`, `r / |lambda|` vs `phi`).
+    /// Yaw/sideslip or roll: which coordinates hold the larger part of the mode's energy
+    /// ([`crate::model::EnergyWeights`]).
     pub kind: ModeKind,
 }
 
 /// The modes of the model from the eigenvalues of `A`, sorted by natural frequency.
-#[must_use]
-pub fn modes(ss: &StateSpace) -> Vec<Mode> {
-    let eig = ss.a.complex_eigenvalues();
+///
+/// Each is classified by the time-averaged mechanical energy of its eigenvector's motion
+/// ([`crate::model::EnergyWeights`]): a mode is [`ModeKind::Roll`] when the roll coordinates'
+/// part, `1/4 (I_phi |p|^2 + (K_phi - m_s g h_s) |phi|^2)`, exceeds the yaw/sideslip
+/// coordinates' part, `1/4 (m |V beta|^2 + I_z |r|^2)`. Energies do not depend on the units
+/// of the states, and with the roll-yaw coupling removed (`h_s = 0`, no `I_xz`, no roll steer
+/// or camber) one part of each eigenvector's energy is exactly zero.
+///
+/// Errors: the eigenvalue iteration did not converge within its bound.
+pub fn modes(ss: &StateSpace) -> Result<Vec<Mode>, Error> {
+    let eig = eigenvalues(ss.a)?;
     let mut out = Vec::new();
     for lam in eig.iter().copied() {
         if lam.im < -1e-12 * lam.norm().max(1.0) {
@@ -400,7 +424,7 @@ pub fn modes(ss: &StateSpace) -> Vec<Mode> {
         });
     }
     out.sort_by(|x, y| x.natural_frequency_hz.total_cmp(&y.natural_frequency_hz));
-    out
+    Ok(out)
 }
 
 /// Classify a mode by its eigenvector, found by one inverse-iteration solve of
@@ -413,9 +437,8 @@ fn classify(ss: &StateSpace, lam: Complex<f64>) -> ModeKind {
     let Some(x) = m.lu().solve(&rhs) else {
         return ModeKind::YawSideslip;
     };
-    let scale = lam.norm().max(1e-9);
-    let yaw_like = x[0].norm().max(x[1].norm() / scale);
-    if x[2].norm() > yaw_like {
+    let e = ss.energy.split(&x, ss.speed_m_per_s);
+    if e.roll > e.yaw_sideslip {
         ModeKind::Roll
     } else {
         ModeKind::YawSideslip

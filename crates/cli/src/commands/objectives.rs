@@ -93,7 +93,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
                 yaw_peak: o.yaw_peak,
                 iso7401: iso7401_values(p).map_err(Failure::compute)?,
                 understeer: understeer(p).map_err(Failure::compute)?,
-                modes: modes(&ss),
+                modes: modes(&ss).map_err(Failure::compute)?,
             };
             let mut s = serde_json::to_string_pretty(&report).map_err(Failure::compute)?;
             let _ = writeln!(s);

@@ -197,7 +197,7 @@ fn eigenvalues_and_frf_peak_are_consistent() {
     for v in [27.78, 45.0, 60.0] {
         let p = sedan_with_kc().at_speed(v);
         let o = objectives(&p).unwrap();
-        let ms = modes(&StateSpace::new(&p).unwrap());
+        let ms = modes(&StateSpace::new(&p).unwrap()).unwrap();
         let yaw: Vec<_> = ms
             .iter()
             .filter(|m| m.kind == ModeKind::YawSideslip)

@@ -59,7 +59,8 @@
 //! f2 `|phi / a_y|` in deg/g; f5 `|tau_ay - tau_r|`; f6 `tau_ay`; delays `tau = -phase / (2 pi
 //! f)` with the phase unwrapped from 0 Hz. f3, f4: the peak of `|r / delta_sw|` over 0-3 Hz and
 //! its frequency (0 Hz when the gain falls from 0 Hz, 3 Hz when it still rises at 3 Hz), found
-//! on a 5 mHz grid and refined by golden-section search.
+//! on a 5 mHz grid and refined by golden-section search (not the crate's method, which solves
+//! for the stationary point).
 //!
 //! Each frequency is one complex 3 x 3 linear solve (Cramer's rule, by hand) of the equations
 //! above with `d/dt -> j omega`: no state space, no transfer-function polynomials.
@@ -356,7 +357,7 @@ fn sedan_oversteering() -> VehicleParams {
 /// by the compliance crate at the design state, 100 km/h), copied here because handling3dof
 /// may not depend on compliance or study (SPEC.md's layer order). The check does not need them
 /// to stay current: both implementations are given the same coefficients.
-fn reference_vehicle_own_kc() -> VehicleParams {
+pub(crate) fn reference_vehicle_own_kc() -> VehicleParams {
     VehicleParams {
         mass_kg: 1662.0,
         sprung_mass_kg: 1067.0,
@@ -410,7 +411,9 @@ fn assert_agrees(name: &str, p: &VehicleParams) {
     let theirs = objectives(p).unwrap().as_array();
     for k in 0..6 {
         let e = rel(ours[k], theirs[k], FLOORS[k]);
-        // Issue 5 asks for 1 %; the two agree to rounding (f4 to the peak search's 1e-7 Hz).
+        // Issue 5 asks for 1 %; the two agree to rounding, f4 to the resolution of the golden-
+        // section search here, which cannot place a flat maximum closer than about
+        // sqrt(EPSILON) of its frequency.
         let tol = if k == 3 { 1e-6 } else { 1e-9 };
         assert!(
             e < tol,

@@ -10,6 +10,7 @@ mod common;
 mod frf_checks;
 mod independent;
 mod kc_understeer;
+mod modes;
 mod nonlinear;
 mod single_track;
 mod snapshots;

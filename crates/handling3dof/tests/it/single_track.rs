@@ -89,7 +89,7 @@ fn yaw_mode_frequency_and_damping_in_closed_form() {
     for v in [10.0, 27.78, 45.0, 70.0] {
         let p = base.at_speed(v);
         let bike = Bicycle::of(&p);
-        let ms = modes(&StateSpace::new(&p).unwrap());
+        let ms = modes(&StateSpace::new(&p).unwrap()).unwrap();
         let yaw: Vec<_> = ms
             .iter()
             .filter(|m| m.kind == ModeKind::YawSideslip)
@@ -159,4 +159,87 @@ fn very_stiff_roll_approaches_the_single_track_model() {
         last = err;
     }
     assert!(last < 1e-6, "{last}");
+}
+
+/// The single-track yaw-rate gain's resonance in closed form, generic over the number type so
+/// that it can be differentiated by complex step. With
+/// `r/delta (s) = (b1 s + b0) / (s^2 + a1 s + a0)`, `|H|^2 = (b0^2 + b1^2 x) / ((a0 - x)^2 + a1^2 x)`
+/// in `x = omega^2`, whose derivative's numerator, expanded by hand, is
+/// `-b1^2 x^2 - 2 b0^2 x + c` with `c = b1^2 a0^2 + b0^2 (2 a0 - a1^2)`: the resonance is its
+/// positive root `x = (-b0^2 + sqrt(b0^4 + b1^2 c)) / b1^2` (an interior peak exactly when
+/// `c > 0`). Returns (`c`, the resonance frequency in Hz).
+fn single_track_resonance(cf: Complex<f64>, bike: &Bicycle) -> (Complex<f64>, Complex<f64>) {
+    let (cr, m, iz, a, b, v) = (bike.cr, bike.m, bike.iz, bike.a, bike.b, bike.v);
+    let l = a + b;
+    let a0 = cf * cr * l * l / (m * iz * v * v) + (cf * (-a) + b * cr) / iz;
+    let a1 = (cf + cr) / (m * v) + (cf * a * a + b * b * cr) / (iz * v);
+    let b1 = cf * a / iz;
+    let b0 = cf * cr * l / (m * iz * v);
+    let c = b1 * b1 * a0 * a0 + b0 * b0 * (a0 * 2.0 - a1 * a1);
+    let x = (-(b0 * b0) + (b0 * b0 * b0 * b0 + b1 * b1 * c).sqrt()) / (b1 * b1);
+    (c, x.sqrt() / (2.0 * std::f64::consts::PI))
+}
+
+/// An understeering single-track variant whose yaw-rate gain has an interior resonance.
+fn resonant_single_track() -> VehicleParams {
+    let mut p = no_roll();
+    p.front.cornering_stiffness_n_per_rad = 50_000.0;
+    p
+}
+
+#[test]
+fn yaw_rate_resonance_is_the_single_track_closed_form() {
+    let mut n_interior = 0;
+    for kmh in [60.0, 100.0, 140.0, 180.0] {
+        let p = resonant_single_track().at_speed(kmh / 3.6);
+        let bike = Bicycle::of(&p);
+        let (c, f_exact) = single_track_resonance(Complex::new(bike.cf, 0.0), &bike);
+        let o = kandc_handling3dof::objectives(&p).unwrap();
+        if c.re > 0.0 {
+            n_interior += 1;
+            assert_eq!(
+                o.yaw_peak,
+                kandc_handling3dof::objectives::PeakLocation::Interior
+            );
+            assert_relative_eq!(o.f4, f_exact.re, max_relative = 1e-12);
+            let h = bike.yaw_tf(Complex::new(0.0, 2.0 * std::f64::consts::PI * f_exact.re));
+            assert_relative_eq!(o.f3, h.norm(), max_relative = 1e-12);
+        } else {
+            assert!(o.f4 == 0.0, "{kmh} km/h: {}", o.f4);
+        }
+    }
+    assert!(n_interior >= 3, "{n_interior}");
+}
+
+/// f4 is a smooth function of the parameters: central differences with relative steps 1e-3
+/// and 1e-4 agree with each other and with the closed form's derivative by complex step
+/// (`d f / d x = Im f(x + i h) / h`, exact to rounding for tiny `h`; Squire & Trapp, SIAM
+/// Review 40(1), 1998). A peak search with a frequency tolerance `tol` would add an error of
+/// order `tol / (h f4)` to these differences.
+#[test]
+fn f4_has_a_smooth_derivative() {
+    let p = resonant_single_track();
+    let bike = Bicycle::of(&p);
+    let cf = p.front.cornering_stiffness_n_per_rad;
+    let f4_at = |scale: f64| {
+        let mut q = p;
+        q.front.cornering_stiffness_n_per_rad = cf * scale;
+        kandc_handling3dof::objectives(&q).unwrap().f4
+    };
+    // Elasticity d ln f4 / d ln C_f. The closed form's C_f is the axle's, twice the tyre's,
+    // so the relative derivative is the same.
+    let hc = 1e-20 * bike.cf;
+    let (_, f) = single_track_resonance(Complex::new(bike.cf, hc), &bike);
+    let exact = f.im / hc * bike.cf / f.re;
+    let f0 = f4_at(1.0);
+    let central = |h: f64| (f4_at(1.0 + h) - f4_at(1.0 - h)) / (2.0 * h) / f0;
+    let (e3, e4) = (central(1e-3), central(1e-4));
+    // Only the truncation error O(h^2) remains (7e-6 of the value at h = 1e-3, 7e-8 at
+    // 1e-4): the two errors are in the ratio 100 of h^2, no noise added to either.
+    assert_relative_eq!(e4, exact, max_relative = 2e-7);
+    assert_relative_eq!(e3, exact, max_relative = 2e-5);
+    assert_relative_eq!(e3, e4, max_relative = 2e-5);
+    let ratio = (e3 - exact) / (e4 - exact);
+    assert!((90.0..110.0).contains(&ratio), "{ratio}");
+    assert!(exact.abs() > 0.05, "{exact}");
 }
