@@ -8,19 +8,15 @@
 //! exact up to rounding and costs a few dozen flops. Evaluating the polynomials at `s = j omega`
 //! then costs a handful of complex multiplications per frequency: the four responses share
 //! the denominator `D`, so each is `N conj(D) / |D|^2` with one real division per frequency,
-//! and each phase is one four-quadrant arctangent (the private module `angle`, the four of a
-//! frequency side by side) continued from the previous frequency.
+//! and each phase is one four-quadrant arctangent continued from the previous frequency.
 
 #![allow(non_snake_case)]
-
-mod angle;
 
 use nalgebra::{Complex, Matrix4, Schur, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::model::StateSpace;
-use angle::nearest_branch;
 
 /// Largest frequency step used when following the phase from 0 Hz, Hz.
 const UNWRAP_MAX_STEP_HZ: f64 = 0.1;
@@ -33,6 +29,16 @@ const MAX_FREQ_HZ: f64 = 1_000.0;
 const _: () = assert!(MAX_FREQ_HZ == 1_000.0);
 /// A step is accepted when the phase changes by less than this (rad); otherwise it is halved.
 const UNWRAP_MAX_CHANGE_RAD: f64 = std::f64::consts::FRAC_PI_4;
+/// Bound on the evaluations of one phase-following call. Up to [`MAX_FREQ_HZ`] in steps of
+/// [`UNWRAP_MAX_STEP_HZ`] takes 10 000; each halving of a step adds one.
+const MAX_PHASE_EVALUATIONS: usize = 100_000;
+
+/// The angle equal to `principal` modulo 2 pi nearest to `reference` (the number of turns
+/// rounded half away from zero).
+fn nearest_branch(principal: f64, reference: f64) -> f64 {
+    let turns = (reference - principal) * (0.5 * std::f64::consts::FRAC_1_PI);
+    principal + 2.0 * std::f64::consts::PI * turns.round()
+}
 
 /// A complex value and its continuous phase (rad).
 pub type ValuePhase = (Complex<f64>, f64);
@@ -108,7 +114,6 @@ impl PhaseTracker {
     }
 
     /// [`Self::advance`], with the value at `freq_hz` when the caller has it already.
-    #[inline(never)]
     fn advance_with(
         &mut self,
         tf: &TransferFunction,
@@ -122,9 +127,18 @@ impl PhaseTracker {
                 allowed: "frequencies must be finite, >= 0, ascending and <= 1000 Hz",
             });
         }
+        let mut evaluations = 0;
         while self.freq_hz < freq_hz {
             let mut step = (freq_hz - self.freq_hz).min(UNWRAP_MAX_STEP_HZ);
             loop {
+                evaluations += 1;
+                if evaluations > MAX_PHASE_EVALUATIONS {
+                    return Err(Error::NoConvergence {
+                        method: "phase following from 0 Hz",
+                        iterations: MAX_PHASE_EVALUATIONS,
+                        residual: freq_hz - self.freq_hz,
+                    });
+                }
                 let at_target = step >= freq_hz - self.freq_hz;
                 let f = if at_target {
                     freq_hz
@@ -135,10 +149,6 @@ impl PhaseTracker {
                     Some(v) if at_target => v,
                     _ => tf.eval_jw(2.0 * std::f64::consts::PI * f),
                 };
-                // The C library's arctangent here: this general path serves the objectives
-                // (phase_at), kept bit for bit as they were, because the study's central
-                // differences of f5 and f6 (step 1e-3) resolve changes of about 1e-10 of f,
-                // and a 1-ulp change of a phase moves some elasticities in the 5th figure.
                 let cand = if h.norm_sqr() > 0.0 {
                     nearest_branch(h.arg(), self.phase)
                 } else {
@@ -250,58 +260,16 @@ impl TransferFunctions {
             });
         }
         let mut trackers = tfs.map(PhaseTracker::new);
-        // Numerator coefficients by power of s, one lane per output, so that the four
-        // evaluations and arguments below run side by side.
-        let mut num = [[0.0; 4]; 5];
-        for (k, lanes) in num.iter_mut().enumerate() {
-            for (lane, tf) in lanes.iter_mut().zip(tfs) {
-                *lane = tf.num[k];
-            }
-        }
         for &f in freqs_hz {
             let w = 2.0 * std::f64::consts::PI * f;
             let d = horner_jw(&self.yaw_rate.den, w);
             let inv_d = d.conj() * (1.0 / d.norm_sqr());
-            // N(j w) = E(-w^2) + j w O(-w^2) as in `horner_jw`, times 1 / D.
-            let w2 = -w * w;
-            let (mut re, mut im) = ([0.0; 4], [0.0; 4]);
-            for i in 0..4 {
-                let even = num[0][i] + w2 * (num[2][i] + w2 * num[4][i]);
-                let odd = w * (num[1][i] + w2 * num[3][i]);
-                re[i] = even * inv_d.re - odd * inv_d.im;
-                im[i] = even * inv_d.im + odd * inv_d.re;
+            let mut out = [(Complex::new(0.0, 0.0), 0.0); 4];
+            for ((t, tf), o) in trackers.iter_mut().zip(tfs).zip(&mut out) {
+                t.advance_with(tf, f, Some(horner_jw(&tf.num, w) * inv_d))?;
+                *o = (t.value, t.phase);
             }
-            let principal = angle::atan2_4(im, re);
-            // The trackers move in step (all from 0 Hz to each f in turn). The usual case, a
-            // step of at most 0.1 Hz over which every phase moves by less than pi/4, is taken
-            // for all four at once; otherwise each goes the general way, whose first trial
-            // step is this one: the same decision and branch, the phase equal to the last
-            // bits of the arctangent.
-            let step = f - trackers[0].freq_hz;
-            let mut taken = false;
-            if step > 0.0 && step <= UNWRAP_MAX_STEP_HZ {
-                let prev = trackers.each_ref().map(|t| t.phase);
-                let cand = angle::nearest_branch_4(principal, prev);
-                let mut ok = true;
-                for i in 0..4 {
-                    ok &= (cand[i] - prev[i]).abs() < UNWRAP_MAX_CHANGE_RAD
-                        && re[i] * re[i] + im[i] * im[i] > 0.0;
-                }
-                if ok {
-                    for (i, t) in trackers.iter_mut().enumerate() {
-                        t.freq_hz = f;
-                        t.phase = cand[i];
-                        t.value = Complex::new(re[i], im[i]);
-                    }
-                    taken = true;
-                }
-            }
-            if !taken {
-                for (i, t) in trackers.iter_mut().enumerate() {
-                    t.advance_with(tfs[i], f, Some(Complex::new(re[i], im[i])))?;
-                }
-            }
-            visit(f, trackers.each_ref().map(|t| (t.value, t.phase)))?;
+            visit(f, out)?;
         }
         Ok(())
     }
