@@ -36,7 +36,7 @@ use crate::frf::delay_s;
 use crate::model::StateSpace;
 use crate::params::{GRAVITY_M_PER_S2, VehicleParams};
 use crate::peak::{PeakAt, peak};
-use crate::tf::{TransferFunction, TransferFunctions};
+use crate::tf::{MAX_FREQ_HZ, TransferFunction, TransferFunctions};
 
 /// Where the yaw-rate gain peak was found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -130,6 +130,13 @@ pub fn objectives_with(p: &VehicleParams, s: &ObjectiveSettings) -> Result<Objec
 pub fn objectives_tf(tfs: &TransferFunctions, s: &ObjectiveSettings) -> Result<Objectives, Error> {
     let fe = positive("eval_freq_hz", s.eval_freq_hz)?;
     let band = positive("peak_band_max_hz", s.peak_band_max_hz)?;
+    if band > MAX_FREQ_HZ {
+        return Err(Error::InvalidParameter {
+            name: "peak_band_max_hz",
+            value: band,
+            allowed: "must be at most 1000 Hz",
+        });
+    }
     let w = 2.0 * std::f64::consts::PI * fe;
     let r = tfs.yaw_rate.eval_jw(w);
     let ay = tfs.lat_acc.eval_jw(w);

@@ -15,6 +15,65 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, non_negative, positive};
 use crate::model::{OUT_LAT_ACC, OUT_ROLL, OUT_SIDESLIP, OUT_YAW_RATE, StateSpace};
+use crate::tf::TransferFunctions;
+
+/// Highest speed a simulation accepts, m/s (720 km/h: beyond any road vehicle).
+pub const MAX_SPEED_M_PER_S: f64 = 200.0;
+/// Highest sample rate a simulation accepts, Hz.
+pub const MAX_SAMPLE_RATE_HZ: f64 = 100_000.0;
+/// Longest duration of any part of a simulated test (quiet, sweep, ramp, before, after), s.
+pub const MAX_DURATION_S: f64 = 36_000.0;
+/// Most samples of one simulated record: the step count of the time integration.
+pub const MAX_SAMPLES: f64 = 4.0e6;
+
+/// Refuse a model a simulation cannot serve: an absurd speed, or an unstable model (whose
+/// response grows without bound).
+fn check_model(ss: &StateSpace) -> Result<(), Error> {
+    let v = positive("speed_m_per_s", ss.speed_m_per_s)?;
+    if v > MAX_SPEED_M_PER_S {
+        return Err(Error::InvalidParameter {
+            name: "speed_m_per_s",
+            value: v,
+            allowed: "a simulation needs a speed of at most 200 m/s",
+        });
+    }
+    TransferFunctions::from_state_space(ss).check_stable()
+}
+
+/// Check a sample rate and the parts of a record (name, duration in s): each within its
+/// bound, and the whole record at most [`MAX_SAMPLES`] long (the longest part is named).
+fn check_record(fs: f64, parts: &[(&'static str, f64)]) -> Result<(), Error> {
+    if fs > MAX_SAMPLE_RATE_HZ {
+        return Err(Error::InvalidParameter {
+            name: "sample_rate_hz",
+            value: fs,
+            allowed: "must be at most 100 kHz",
+        });
+    }
+    let mut total = 0.0;
+    let mut longest = parts[0];
+    for &(name, t) in parts {
+        if t > MAX_DURATION_S {
+            return Err(Error::InvalidParameter {
+                name,
+                value: t,
+                allowed: "a simulated test's parts last at most 36000 s each",
+            });
+        }
+        total += t;
+        if t > longest.1 {
+            longest = (name, t);
+        }
+    }
+    if total * fs > MAX_SAMPLES {
+        return Err(Error::InvalidParameter {
+            name: longest.0,
+            value: longest.1,
+            allowed: "the record (durations times sample_rate_hz) must be at most 4e6 samples",
+        });
+    }
+    Ok(())
+}
 
 /// The model discretised at a fixed step for first-order-hold input.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -167,13 +226,7 @@ impl SweepSettings {
                 allowed: "must be below a quarter of sample_rate_hz",
             });
         }
-        if (ts + 2.0 * tq) * fs > 2.0e7 {
-            return Err(Error::InvalidParameter {
-                name: "sweep_time_s",
-                value: ts,
-                allowed: "the record must be at most 2e7 samples",
-            });
-        }
+        check_record(fs, &[("sweep_time_s", ts), ("quiet_time_s", 2.0 * tq)])?;
         if self.segment_len < 16
             || !self.segment_len.is_multiple_of(4)
             || self.segment_len > self.n_samples()
@@ -242,8 +295,12 @@ fn time_rows(fs: f64, t0: f64, u: &[f64], y: &[[f64; 4]]) -> Vec<TimeRow> {
 }
 
 /// Simulate the swept-sine steering test from rest.
+///
+/// Errors: invalid settings (a record of more than [`MAX_SAMPLES`] samples included), a speed
+/// above [`MAX_SPEED_M_PER_S`], an unstable model.
 pub fn simulate_sweep(ss: &StateSpace, s: &SweepSettings) -> Result<SweepRecord, Error> {
     s.validate()?;
+    check_model(ss)?;
     let d = Discrete::new(ss, 1.0 / s.sample_rate_hz)?;
     let u = s.input();
     let y = d.simulate(ss, &u);
@@ -310,11 +367,23 @@ pub struct StepResult {
 /// Simulate the ISO 7401 step-steer test (a ramp to `amplitude_rad`) and evaluate it.
 ///
 /// Crossing times are interpolated linearly between samples.
+///
+/// Errors: invalid settings (a record of more than [`MAX_SAMPLES`] samples included), a speed
+/// above [`MAX_SPEED_M_PER_S`], an unstable model.
 pub fn step_steer(ss: &StateSpace, s: &StepSettings) -> Result<StepResult, Error> {
     let fs = positive("sample_rate_hz", s.sample_rate_hz)?;
-    positive("ramp_time_s", s.ramp_time_s)?;
-    non_negative("pre_time_s", s.pre_time_s)?;
-    positive("post_time_s", s.post_time_s)?;
+    let ramp = positive("ramp_time_s", s.ramp_time_s)?;
+    let pre = non_negative("pre_time_s", s.pre_time_s)?;
+    let post = positive("post_time_s", s.post_time_s)?;
+    check_record(
+        fs,
+        &[
+            ("pre_time_s", pre),
+            ("ramp_time_s", ramp),
+            ("post_time_s", post),
+        ],
+    )?;
+    check_model(ss)?;
     let amp = crate::error::finite("amplitude_rad", s.amplitude_rad)?;
     if amp == 0.0 {
         return Err(Error::InvalidParameter {
@@ -324,13 +393,6 @@ pub fn step_steer(ss: &StateSpace, s: &StepSettings) -> Result<StepResult, Error
         });
     }
     let total = s.pre_time_s + s.ramp_time_s + s.post_time_s;
-    if total * fs > 5.0e6 {
-        return Err(Error::InvalidParameter {
-            name: "sample_rate_hz",
-            value: fs,
-            allowed: "too many samples (at most 5e6)",
-        });
-    }
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (total * fs).round() as usize + 1;
     let t_half = s.pre_time_s + 0.5 * s.ramp_time_s;

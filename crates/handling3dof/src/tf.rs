@@ -24,8 +24,8 @@ const UNWRAP_MAX_STEP_HZ: f64 = 0.1;
 /// Highest frequency accepted: the phase is followed from 0 Hz in steps of at most
 /// [`UNWRAP_MAX_STEP_HZ`], so a frequency far beyond any vehicle mode (handling is below
 /// 5 Hz) would cost millions of steps instead of an error.
-const MAX_FREQ_HZ: f64 = 1_000.0;
-// The `freq_hz` error message states this limit in words.
+pub(crate) const MAX_FREQ_HZ: f64 = 1_000.0;
+// The `freq_hz` and `peak_band_max_hz` error messages state this limit in words.
 const _: () = assert!(MAX_FREQ_HZ == 1_000.0);
 /// A step is accepted when the phase changes by less than this (rad); otherwise it is halved.
 const UNWRAP_MAX_CHANGE_RAD: f64 = std::f64::consts::FRAC_PI_4;

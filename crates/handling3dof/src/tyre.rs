@@ -230,6 +230,12 @@ pub(crate) fn levers(p: &VehicleParams) -> (f64, f64) {
     }
 }
 
+/// Bound on the Newton iterations of one wheel's compliance loop.
+const MAX_WHEEL_ITERATIONS: usize = 50;
+/// Bisections of the axle slip angle: from the 0.005 rad scan bracket to below 1e-13 rad
+/// takes 36.
+const MAX_BISECTIONS: usize = 60;
+
 /// Force of one wheel, solving the compliance loop by Newton.
 fn wheel_force(
     tyre: &MagicFormulaLateral,
@@ -237,14 +243,15 @@ fn wheel_force(
     slip_rad: f64,
     incl_rad: f64,
     fz: f64,
-) -> f64 {
+) -> Result<f64, Error> {
     let s = ap.compliance_steer_rad_per_n();
     let g = ap.lateral_compliance_camber_rad_per_n;
     let cg = tyre.camber_stiffness_per_load_per_rad * fz;
     let mut f = tyre.force_and_slope(slip_rad, fz).0 + cg * incl_rad;
-    for _ in 0..50 {
+    let mut res = f64::INFINITY;
+    for _ in 0..MAX_WHEEL_ITERATIONS {
         let (fy, slope) = tyre.force_and_slope(slip_rad + s * f, fz);
-        let res = f - fy - cg * (incl_rad + g * f);
+        res = f - fy - cg * (incl_rad + g * f);
         let der = 1.0 - slope * s - cg * g;
         if der.abs() < 1e-12 {
             break;
@@ -252,10 +259,14 @@ fn wheel_force(
         let step = res / der;
         f -= step;
         if step.abs() < 1e-10 * (1.0 + f.abs()) {
-            break;
+            return Ok(f);
         }
     }
-    f
+    Err(Error::NoConvergence {
+        method: "wheel force with compliance (Newton)",
+        iterations: MAX_WHEEL_ITERATIONS,
+        residual: res,
+    })
 }
 
 /// The axle slip angle `alpha` (rad; `delta - beta - a r/V` front, `-beta + b r/V` rear) at
@@ -314,27 +325,27 @@ pub fn axle_slip_angle(
     let eps_phi = ap.roll_steer * phi;
     let gam_phi = ap.roll_camber * phi;
     // Outer = right wheel: toe-in steers it left (+), ISO camber inclines it towards -y.
-    let total = |alpha: f64| {
+    let total = |alpha: f64| -> Result<f64, Error> {
         let right = wheel_force(
             &nt.tyre,
             ap,
             alpha + align.toe_in_rad + eps_phi,
             -align.camber_rad + gam_phi,
             fz_out,
-        );
+        )?;
         let left = wheel_force(
             &nt.tyre,
             ap,
             alpha - align.toe_in_rad + eps_phi,
             align.camber_rad + gam_phi,
             fz_in,
-        );
-        right + left
+        )?;
+        Ok(right + left)
     };
-    // Bracket the first crossing on a scan, then bisect.
+    // Bracket the first crossing on a scan of -0.2 ... 0.6 rad in 0.005 rad steps (160),
+    // then bisect.
     let mut lo = -0.2;
-    let mut f_lo = total(lo) - f_req;
-    if f_lo > 0.0 {
+    if total(lo)? - f_req > 0.0 {
         return Err(Error::BeyondTyreLimit {
             axle: axle.name(),
             lat_acc_m_per_s2: ay,
@@ -344,14 +355,12 @@ pub fn axle_slip_angle(
     let mut a = lo;
     while a < 0.6 {
         let next = a + 0.005;
-        let f_next = total(next) - f_req;
-        if f_next >= 0.0 {
+        if total(next)? - f_req >= 0.0 {
             lo = a;
             hi = next;
             break;
         }
         a = next;
-        f_lo = f_next;
     }
     if hi.is_nan() {
         return Err(Error::BeyondTyreLimit {
@@ -359,19 +368,22 @@ pub fn axle_slip_angle(
             lat_acc_m_per_s2: ay,
         });
     }
-    let _ = f_lo;
-    for _ in 0..60 {
+    for _ in 0..MAX_BISECTIONS {
         let mid = 0.5 * (lo + hi);
-        if total(mid) - f_req >= 0.0 {
+        if total(mid)? - f_req >= 0.0 {
             hi = mid;
         } else {
             lo = mid;
         }
         if hi - lo < 1e-13 {
-            break;
+            return Ok(0.5 * (lo + hi));
         }
     }
-    Ok(0.5 * (lo + hi))
+    Err(Error::NoConvergence {
+        method: "axle slip angle (bisection)",
+        iterations: MAX_BISECTIONS,
+        residual: hi - lo,
+    })
 }
 
 #[cfg(test)]

@@ -105,3 +105,55 @@ fn step_steer_settles_on_the_steady_state_gain() {
     );
     assert!(res.lat_acc.response_time_s > res.yaw_rate.response_time_s * 0.5);
 }
+
+/// The parameter a refusal names.
+fn refused<T: std::fmt::Debug>(r: Result<T, kandc_handling3dof::Error>) -> &'static str {
+    match r {
+        Err(kandc_handling3dof::Error::InvalidParameter { name, .. }) => name,
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn absurd_simulations_are_refused_by_name_before_they_run() {
+    let ss = StateSpace::new(&sedan()).unwrap();
+    let sweep = SweepSettings::default();
+    let step = StepSettings::default();
+    // An hour-long record at 10 kHz is 3.6e7 steps: refused, naming the longest part.
+    let long = SweepSettings {
+        sweep_time_s: 3600.0,
+        sample_rate_hz: 10_000.0,
+        ..sweep
+    };
+    assert_eq!(refused(simulate_sweep(&ss, &long)), "sweep_time_s");
+    let forever = SweepSettings {
+        quiet_time_s: 1e9,
+        ..sweep
+    };
+    assert_eq!(refused(simulate_sweep(&ss, &forever)), "quiet_time_s");
+    let fast = StepSettings {
+        sample_rate_hz: 1e9,
+        ..step
+    };
+    assert_eq!(refused(step_steer(&ss, &fast)), "sample_rate_hz");
+    let after = StepSettings {
+        post_time_s: 1e6,
+        ..step
+    };
+    assert_eq!(refused(step_steer(&ss, &after)), "post_time_s");
+    // 3600 km/h: refused by name; the model itself would be built.
+    let mut p = sedan_with_kc();
+    p.speed_m_per_s = 1000.0;
+    let ss_fast = StateSpace::new(&p).unwrap();
+    assert_eq!(refused(step_steer(&ss_fast, &step)), "speed_m_per_s");
+    assert_eq!(refused(simulate_sweep(&ss_fast, &sweep)), "speed_m_per_s");
+    // Above its critical speed an oversteering car diverges: refused as unstable.
+    let mut p = sedan();
+    p.rear.cornering_stiffness_n_per_rad = 20_000.0;
+    p.speed_m_per_s = 60.0;
+    let ss_unstable = StateSpace::new(&p).unwrap();
+    assert!(matches!(
+        step_steer(&ss_unstable, &step),
+        Err(kandc_handling3dof::Error::Unstable { .. })
+    ));
+}
