@@ -323,11 +323,7 @@ mod tests {
         let im = c[1] * w - c[3] * w.powi(3);
         let p = squared_magnitude(&c);
         let x = w * w;
-        let value: f64 = p
-            .iter()
-            .enumerate()
-            .map(|(k, ck)| ck * x.powi(k as i32))
-            .sum();
+        let value = p.iter().rev().fold(0.0, |v, &ck| v * x + ck);
         assert!((value - (re * re + im * im)).abs() < 1e-12 * (re * re + im * im));
     }
 
@@ -362,7 +358,7 @@ mod tests {
         let tf = second_order(4.0, 0.3);
         let pk = peak(&tf, 3.0).unwrap();
         assert_eq!(pk.at, PeakAt::BandEdge);
-        assert!(pk.freq_hz == 3.0);
+        assert!((pk.freq_hz - 3.0).abs() < f64::EPSILON);
         let r = 3.0_f64 / 4.0;
         let g = 1.0 / ((1.0 - r * r).powi(2) + (2.0 * 0.3 * r).powi(2)).sqrt();
         assert!((pk.gain - g).abs() < 1e-13 * g);

@@ -45,7 +45,9 @@ fn match_nearest(old: &[C64; 4], new: &[C64; 4]) -> [C64; 4] {
                 for d in 0..4 {
                     let idx = [a, b, c, d];
                     let mut seen = [false; 4];
-                    idx.iter().for_each(|&i| seen[i] = true);
+                    for &i in &idx {
+                        seen[i] = true;
+                    }
                     if !seen.iter().all(|&s| s) {
                         continue;
                     }
