@@ -12,7 +12,7 @@ use kandc_handling3dof::{StateSpace, frequency_response, objectives};
 
 fn bench(c: &mut Criterion) {
     let mut p = example_sedan();
-    // Realistic K&C so that the yaw-rate peak is interior (the golden-section path runs).
+    // Realistic K&C so that the yaw-rate peak is interior (the stationary-point search runs).
     p.front.lateral_compliance_steer_rad_per_n = -1.5e-6;
     p.front.roll_steer = -0.08;
     p.rear.roll_steer = 0.05;

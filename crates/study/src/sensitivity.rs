@@ -33,15 +33,12 @@
 //! change by at most 2e-5 of their value, so at `h = 1e-3` it is about 2e-7; round-off stays
 //! near 1e-12 absolute, so even elasticities of 1e-10 keep two or three digits.
 //!
-//! f4 is different: it is a peak frequency found by golden-section search to 1e-7 Hz, i.e.
-//! quantised in steps of about 5e-8 Hz, and at `h = 1e-3` that quantum alone is an
-//! elasticity of about 4e-5 (small f4 elasticities read 0, 3.8e-5 or 7.7e-5 whatever their
-//! value). f4 is therefore differenced with the ten times larger [`PEAK_SENSITIVITY_STEP`]
-//! (two more handling evaluations per stiffness): its quantisation error falls to about
-//! 4e-6, while the truncation error of the large f4 elasticities stays below 1e-4 of their
-//! value (-0.7907 for the rear lateral link at both steps). A test compares every
+//! f4, the yaw-rate resonance frequency, is the exact stationary point of the gain (a root
+//! found to machine precision, see `kandc_handling3dof::objectives`), so it is differenced
+//! like the others with the same step. A test compares every
 //! elasticity with central finite differences of the whole chain (each stiffness scaled by
-//! `1 +- h`, every coefficient recomputed by the solver).
+//! `1 +- h`, every coefficient recomputed by the solver), and f4's at `h = 1e-3` with
+//! `h = 1e-4`.
 //!
 //! # Ranking and choice (the rule)
 //!
@@ -57,10 +54,6 @@ use crate::kc::{KcModel, StiffnessId};
 
 /// Step in `ln k` of the directional central difference of the handling model.
 pub const SENSITIVITY_STEP: f64 = 1e-3;
-
-/// Step in `ln k` of the directional central difference of f4, the peak frequency (module
-/// doc: its golden-section quantisation needs the larger step).
-pub const PEAK_SENSITIVITY_STEP: f64 = 1e-2;
 
 /// Number of stiffnesses chosen for the optimisation by default (paper: five).
 pub const DEFAULT_SELECTED: usize = 5;
@@ -159,9 +152,7 @@ pub fn sensitivity<M: KcModel>(chain: &Chain<M>) -> Result<SensitivityTable, Stu
             let fm = chain.objectives_of_kc(&kc0.plus_scaled(d, -h))?;
             Ok(std::array::from_fn(|i| (fp[i] - fm[i]) / (2.0 * h)))
         };
-        let mut df = central(h)?;
-        // f4 (index 3) with the larger step (module doc).
-        df[3] = central(PEAK_SENSITIVITY_STEP)?[3];
+        let df = central(h)?;
         rows.push(row(
             stiffness,
             design_values.get(j).copied().unwrap_or(f64::NAN),

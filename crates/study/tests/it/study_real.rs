@@ -95,27 +95,25 @@ fn real_chain_sensitivities_match_whole_chain_finite_differences() {
 }
 
 #[test]
-fn f4_elasticities_are_above_the_peak_search_quantum() {
-    // f4 comes from a golden-section search to 1e-7 Hz, so it moves in steps of about 5e-8 Hz.
-    // Differenced at h = 1e-3 that is an elasticity of about 4e-5 (the old step: small f4
-    // elasticities read 0 or +-3.8e-5 and differed from this check by up to 4.7e-5); at
-    // PEAK_SENSITIVITY_STEP = 1e-2 about 4e-6. Check every f4 elasticity against a directional
-    // difference at twice that step, written out here, whose quantum is half as large again
-    // and whose truncation error (O(h^2)) is below 1e-3 of the value.
+fn f4_elasticities_agree_between_steps_1e3_and_1e4() {
+    // f4 is the exact stationary point of the yaw-rate gain, a smooth function of the
+    // coefficients: the table's directional differences (SENSITIVITY_STEP = 1e-3) agree with
+    // the same difference at a ten times smaller step, written out here, to their O(h^2)
+    // truncation error (about 1e-6 of the value), with no quantisation floor.
     use kandc_study::kc::KcModel;
-    use kandc_study::sensitivity::PEAK_SENSITIVITY_STEP;
+    use kandc_study::sensitivity::SENSITIVITY_STEP;
     let chain = vehicle_chain(SEDAN).unwrap();
     let table = sensitivity(&chain).unwrap();
     let (kc0, derivatives) = chain.model.coefficient_derivatives().unwrap();
     let f4 = chain.objectives_of_kc(&kc0).unwrap()[3];
-    let h = 2.0 * PEAK_SENSITIVITY_STEP;
+    let h = 0.1 * SENSITIVITY_STEP;
     for row in &table.rows {
         let j = index_of(&chain, &row.stiffness);
         let d = &derivatives[j];
         let fp = chain.objectives_of_kc(&kc0.plus_scaled(d, h)).unwrap()[3];
         let fm = chain.objectives_of_kc(&kc0.plus_scaled(d, -h)).unwrap()[3];
         let check = (fp - fm) / (2.0 * h) / f4;
-        let tol = 1e-5 + 1e-3 * check.abs();
+        let tol = 1e-9 + 1e-5 * check.abs();
         assert!(
             (row.elasticity[3] - check).abs() <= tol,
             "{} f4: table {} vs step {h}: {check}",
