@@ -101,7 +101,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
                 yaw_peak: o.yaw_peak,
                 iso7401: iso7401_values(p).map_err(Failure::compute)?,
                 understeer: understeer(p).map_err(Failure::compute)?,
-                modes: modes(&ss),
+                modes: modes(&ss).map_err(Failure::compute)?,
             };
             to_json("objectives", &report)?
         }
