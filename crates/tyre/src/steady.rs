@@ -123,6 +123,87 @@ pub struct Evaluation {
     pub clamped: Clamped,
 }
 
+/// The pure-slip lateral force (4.E19) and the terms of it that later equations reuse.
+struct LateralPure {
+    /// `Kyα` (4.E25), N/rad.
+    kya: f64,
+    /// `SHy` (4.E27), rad.
+    shy: f64,
+    /// `SVy` (4.E28), N.
+    svy: f64,
+    /// `Cy` (4.E21).
+    cy: f64,
+    /// `μy` (4.E23).
+    muy: f64,
+    /// `By` (4.E26), 1/rad.
+    by: f64,
+    /// `Ey` (4.E24).
+    ey: f64,
+    /// `Dy` (4.E22), N.
+    dy: f64,
+    /// `αy` (4.E20), rad.
+    ay: f64,
+    /// `Fy0` (4.E19), N.
+    fy0: f64,
+}
+
+impl Pac2002 {
+    /// (4.E19)-(4.E29) at load `fz` (> 0), `dfz` (4.E2a), `α*` (4.E3) and `γy = γ* λγy`.
+    fn lateral_pure(&self, fz: f64, dfz: f64, alpha: f64, gy: f64) -> LateralPure {
+        let p = &self.coefficients;
+        let kya = self.cornering_stiffness_at(fz, gy); // (4.E25), PAC2002 form
+        let shy = (p.phy1 + p.phy2 * dfz) * p.lhy + p.phy3 * gy; // (4.E27), PAC2002 form
+        let svy = fz * ((p.pvy1 + p.pvy2 * dfz) * p.lvy + (p.pvy3 + p.pvy4 * dfz) * gy) * p.lmuy; // (4.E28)-(4.E29), PAC2002 form
+        let ay = alpha + shy; // (4.E20)
+        let cy = p.pcy1 * p.lcy; // (4.E21)
+        let muy = (p.pdy1 + p.pdy2 * dfz) * (1.0 - p.pdy3 * gy * gy) * p.lmuy; // (4.E23)
+        let dy = muy * fz; // (4.E22)
+        let ey =
+            ((p.pey1 + p.pey2 * dfz) * (1.0 - (p.pey3 + p.pey4 * gy) * sgn(ay)) * p.ley).min(1.0); // (4.E24), PAC2002 form, Ey ≤ 1
+        let by = kya / guard(cy * dy); // (4.E26)
+        let fy0 = dy * mf_arg(by, cy, ey, ay).sin() + svy; // (4.E19)
+        LateralPure {
+            kya,
+            shy,
+            svy,
+            cy,
+            muy,
+            by,
+            ey,
+            dy,
+            ay,
+            fy0,
+        }
+    }
+
+    /// Pure-slip lateral force `Fy0` (4.E19) and its slope `∂Fy0/∂α*`, (N, N/rad), at load
+    /// `fz_n` (N), lateral slip `α* = tan α` (4.E3; `slip_tan`, 1) and inclination
+    /// `camber_rad`, in the tyre's TYDEX W axes as the file describes it. The slope is the
+    /// derivative of (4.E19) written out: with `x = αy`, `ψ = By x − Ey (By x − arctan By x)`,
+    /// `∂Fy0/∂α* = Dy Cy cos(Cy arctan ψ) ψ'/(1 + ψ²)`, `ψ' = By − Ey (By − By/(1 + (By x)²))`
+    /// (`Ey` is constant on each side of `αy = 0`).
+    ///
+    /// For a vehicle model that works with the lateral slip `α*` itself (a linearised slip
+    /// angle) and needs the slope for a Newton solve. Unlike [`Self::evaluate`] it neither
+    /// clamps into the validity ranges nor checks its inputs: the caller chooses them. A load
+    /// `Fz ≤ 0` gives `(0, 0)`.
+    #[must_use]
+    pub fn pure_lateral_force(&self, fz_n: f64, slip_tan: f64, camber_rad: f64) -> (f64, f64) {
+        if fz_n <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let fz0p = self.coefficients.lfzo * self.nominal_load_n;
+        let dfz = (fz_n - fz0p) / fz0p;
+        let gy = camber_rad.sin() * self.coefficients.lgay;
+        let l = self.lateral_pure(fz_n, dfz, slip_tan, gy);
+        let bx = l.by * l.ay;
+        let psi = bx - l.ey * (bx - bx.atan());
+        let dpsi = l.by - l.ey * (l.by - l.by / (1.0 + bx * bx));
+        let slope = l.dy * (l.cy * psi.atan()).cos() * l.cy * dpsi / (1.0 + psi * psi);
+        (l.fy0, slope)
+    }
+}
+
 fn clamp(x: f64, lo: f64, hi: f64, flag: &mut bool) -> f64 {
     if x < lo {
         *flag = true;
@@ -278,17 +359,9 @@ impl Pac2002 {
 
         // Lateral force, pure slip (4.E19)-(4.E29); PAC2002: γy = γ* λγy.
         let gy = gamma * p.lgay;
-        let kya = self.cornering_stiffness_at(fz, gy); // (4.E25), PAC2002 form
-        let shy = (p.phy1 + p.phy2 * dfz) * p.lhy + p.phy3 * gy; // (4.E27), PAC2002 form
-        let svy = fz * ((p.pvy1 + p.pvy2 * dfz) * p.lvy + (p.pvy3 + p.pvy4 * dfz) * gy) * p.lmuy; // (4.E28)-(4.E29), PAC2002 form
-        let ay = alpha + shy; // (4.E20)
-        let cy = p.pcy1 * p.lcy; // (4.E21)
-        let muy = (p.pdy1 + p.pdy2 * dfz) * (1.0 - p.pdy3 * gy * gy) * p.lmuy; // (4.E23)
-        let dy = muy * fz; // (4.E22)
-        let ey =
-            ((p.pey1 + p.pey2 * dfz) * (1.0 - (p.pey3 + p.pey4 * gy) * sgn(ay)) * p.ley).min(1.0); // (4.E24), PAC2002 form, Ey ≤ 1
-        let by = kya / guard(cy * dy); // (4.E26)
-        let fy0 = dy * mf_arg(by, cy, ey, ay).sin() + svy; // (4.E19)
+        let lat = self.lateral_pure(fz, dfz, alpha, gy);
+        let (kya, shy, svy, cy, muy, by, fy0) =
+            (lat.kya, lat.shy, lat.svy, lat.cy, lat.muy, lat.by, lat.fy0);
 
         // Longitudinal force, combined slip (4.E50)-(4.E57); PAC2002 has no rBx3 in (4.E54).
         let bxa = p.rbx1 * cos_atan(p.rbx2 * kappa) * p.lxal; // (4.E54)

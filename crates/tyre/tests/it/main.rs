@@ -7,6 +7,7 @@
 #![allow(clippy::unreadable_literal, clippy::float_cmp)]
 
 mod files;
+mod lateral;
 mod limits;
 mod reference;
 mod relaxation;
