@@ -22,7 +22,9 @@
 //! | steering ratio, speed | 16, 100 km/h | sedan.toml `[steering]`, `[test]` |
 
 use crate::params::{AxleParams, VehicleParams};
-use crate::tyre::{LoadTransfer, MagicFormulaLateral, NonlinearTyres};
+use crate::tyre::{
+    CamberStiffness, LateralCoefficients, LateralTyre, LoadTransfer, NonlinearTyres,
+};
 
 /// The example sedan's tyres and load-transfer data (sedan.toml `[tyres]`, Table 1 tracks,
 /// unsprung mass split like the static load).
@@ -30,16 +32,22 @@ use crate::tyre::{LoadTransfer, MagicFormulaLateral, NonlinearTyres};
 pub fn example_sedan_tyres() -> NonlinearTyres {
     let unsprung = 595.0;
     let l = 1.4526 + 1.2495;
-    NonlinearTyres {
-        tyre: MagicFormulaLateral {
+    let tyre = LateralTyre {
+        tyre: LateralCoefficients {
             nominal_load_n: 4850.0,
             pky1: -21.92,
             pky2: 2.0012,
             pcy1: 1.3507,
             pdy1: 1.0489,
             pey1: -1.0,
-            camber_stiffness_per_load_per_rad: 1.0,
-        },
+            unloaded_radius_m: 0.344,
+        }
+        .tyre(),
+        camber: CamberStiffness::PerLoad { per_rad: 1.0 },
+    };
+    NonlinearTyres {
+        front: tyre,
+        rear: tyre,
         load_transfer: LoadTransfer {
             track_front_m: 1.5083,
             track_rear_m: 1.4878,

@@ -4,11 +4,26 @@
 //!
 //! # Tyre
 //!
-//! Pacejka, *Tire and Vehicle Dynamics*, 3rd ed., eqs 4.E19-4.E30 with scaling factors 1:
-//! `Fy = D sin(C atan(B alpha - E (B alpha - atan(B alpha))))`, `C = pcy1`, `D = pdy1 Fz`,
-//! `B C D = |pky1| Fz0 sin(2 atan(Fz / (pky2 Fz0)))`, `E = pey1`. Camber thrust is added linearly
-//! with a load-proportional camber stiffness `C_gamma = k_gamma Fz`. `alpha` is the slip that
-//! gives a force towards +y (`alpha = delta - beta - a r / V` at the front).
+//! Each axle's tyre is a [`kandc_tyre::Pac2002`] ([`LateralTyre`]): the pure-slip lateral force
+//! `Fy0` (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed., eq 4.E19 with 4.E20-4.E29, evaluated by
+//! [`kandc_tyre::Pac2002::pure_lateral_force`] at zero camber) plus a linear camber thrust
+//! `C_gamma(Fz) gamma`. With only `FNOMIN`, `PKY1`, `PKY2`, `PCY1`, `PDY1`, `PEY1` given
+//! ([`LateralCoefficients`]) this is `Fy = D sin(C atan(B alpha - E (B alpha - atan(B alpha))))`,
+//! `C = pcy1`, `D = pdy1 Fz`, `B C D = |pky1| Fz0 sin(2 atan(Fz / (pky2 Fz0)))`, `E = pey1`.
+//!
+//! ## Axes
+//!
+//! This model counts a wheel's slip `alpha` positive when it gives a force towards vehicle +y
+//! (`alpha = delta - beta - a r / V` at the front, a linearised slip: the lateral slip
+//! `tan alpha`), its inclination positive towards +y, and its cornering and camber stiffness
+//! positive. The tyre's TYDEX W axes (`x_W` forward, `y_W` left, `z_W` up, the vehicle's axes
+//! turned by the steer angle) count the slip angle the other way (`tan alpha_W = Vcy / Vcx`)
+//! and the inclination positive with the top towards `-y_W`. So, per wheel:
+//! `tan alpha_W = -alpha`, `gamma_W = -gamma`, `Fy = Fy_W` (the same force along +y),
+//! cornering stiffness `C_alpha = -Kyα`, camber stiffness `C_gamma = -Kyγ`. A wheel on the side
+//! the file's `TYRESIDE` names carries the tyre as the file describes it; a wheel on the other
+//! side its mirror image ([`kandc_tyre::Pac2002::evaluate_mounted`]); for a tyre without
+//! asymmetry (no `PHY*`, `PVY*`), the same force.
 //!
 //! # Load transfer (left turn, `a_y > 0`, the right wheels are outside)
 //!
@@ -29,17 +44,20 @@
 //! wheel towards -y. In a turn the outer wheel thus sees `alpha + toe` and the inner
 //! `alpha - toe` (paper, text before eq 66).
 
+use kandc_tyre::{Coefficients, FileVersion, Limits, Pac2002, TyreSide};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, finite, non_negative, positive};
 use crate::params::{AxleParams, GRAVITY_M_PER_S2, VehicleParams};
 
-/// PAC2002 pure lateral slip parameters (scaling factors 1) and a camber stiffness.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct MagicFormulaLateral {
+/// A PAC2002 tyre given by its pure lateral coefficients alone (the inline `[tyres]` of a
+/// vehicle file): every other coefficient 0 and every scaling factor 1, the tyre crate's
+/// policy for absent coefficients.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralCoefficients {
     /// Nominal load `Fz0` (FNOMIN), N.
     pub nominal_load_n: f64,
-    /// PKY1: maximum of the cornering stiffness over `Fz0` (sign ignored), 1.
+    /// PKY1: maximum of the cornering stiffness over `Fz0` (negative in TYDEX W axes), 1.
     pub pky1: f64,
     /// PKY2: load at which the cornering stiffness peaks, over `Fz0`, 1.
     pub pky2: f64,
@@ -49,67 +67,107 @@ pub struct MagicFormulaLateral {
     pub pdy1: f64,
     /// PEY1: curvature factor `E` (<= 1), 1.
     pub pey1: f64,
-    /// Camber stiffness per unit vertical load, `C_gamma / Fz`, 1/rad.
-    pub camber_stiffness_per_load_per_rad: f64,
+    /// UNLOADED_RADIUS `R0`, m (the aligning-torque terms scale with it; the lateral force
+    /// does not read it).
+    pub unloaded_radius_m: f64,
 }
 
-impl MagicFormulaLateral {
-    /// Cornering stiffness `B C D` at load `fz` (N), N/rad.
+impl LateralCoefficients {
+    /// The [`Pac2002`] tyre these coefficients describe: `TYRESIDE` left, no validity limits,
+    /// the reference speed of the rolling resistance `LONGVL` 1 m/s (without `QSY*`
+    /// coefficients the rolling resistance is zero at any speed, so it plays no part).
+    #[must_use]
+    pub fn tyre(&self) -> Pac2002 {
+        Pac2002 {
+            version: FileVersion::Pac2002,
+            tyre_side: TyreSide::Left,
+            nominal_load_n: self.nominal_load_n,
+            unloaded_radius_m: self.unloaded_radius_m,
+            measurement_speed_m_per_s: 1.0,
+            limits: Limits::default(),
+            coefficients: Coefficients {
+                pky1: self.pky1,
+                pky2: self.pky2,
+                pcy1: self.pcy1,
+                pdy1: self.pdy1,
+                pey1: self.pey1,
+                ..Coefficients::default()
+            },
+        }
+    }
+}
+
+/// Where an axle's camber stiffness comes from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CamberStiffness {
+    /// Proportional to the load: `C_gamma = k Fz`, with `k` in 1/rad (>= 0). The inline tyre
+    /// of a vehicle file, whose coefficients have no camber terms.
+    PerLoad {
+        /// `k = C_gamma / Fz`, 1/rad.
+        per_rad: f64,
+    },
+    /// The tyre's own `-Kyγ(Fz)` ([`kandc_tyre::Pac2002::camber_stiffness`]).
+    FromTyre,
+}
+
+/// One axle's tyre for the handling model: a PAC2002 tyre and its camber stiffness (module doc,
+/// "Axes", for the signs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralTyre {
+    /// The tyre, in its TYDEX W axes as its file describes it.
+    pub tyre: Pac2002,
+    /// The camber stiffness.
+    pub camber: CamberStiffness,
+}
+
+impl LateralTyre {
+    /// Cornering stiffness `C_alpha = -Kyα(Fz, 0)` at load `fz` (N), N/rad (positive for an
+    /// ordinary tyre); 0 at `fz <= 0`.
     #[must_use]
     pub fn cornering_stiffness(&self, fz: f64) -> f64 {
         if fz <= 0.0 {
             return 0.0;
         }
-        self.pky1.abs()
-            * self.nominal_load_n
-            * (2.0 * (fz / (self.pky2 * self.nominal_load_n)).atan()).sin()
+        -self.tyre.cornering_stiffness(fz, 0.0)
     }
 
-    /// Lateral force and its slope `dFy/dalpha` at slip `alpha` (rad) and load `fz` (N).
+    /// Camber stiffness `C_gamma` at load `fz` (N), N/rad (positive for an ordinary tyre).
     #[must_use]
-    pub fn force_and_slope(&self, alpha: f64, fz: f64) -> (f64, f64) {
-        if fz <= 0.0 {
-            return (0.0, 0.0);
+    pub fn camber_stiffness(&self, fz: f64) -> f64 {
+        match self.camber {
+            CamberStiffness::PerLoad { per_rad } => per_rad * fz,
+            CamberStiffness::FromTyre => -self.tyre.camber_stiffness(fz),
         }
-        let c = self.pcy1;
-        let d = self.pdy1 * fz;
-        let b = self.cornering_stiffness(fz) / (c * d);
-        let e = self.pey1;
-        let ba = b * alpha;
-        let psi = ba - e * (ba - ba.atan());
-        let dpsi = b - e * (b - b / (1.0 + ba * ba));
-        let theta = c * psi.atan();
-        (
-            d * theta.sin(),
-            d * theta.cos() * c * dpsi / (1.0 + psi * psi),
-        )
     }
 
-    pub(crate) fn validate(&self) -> Result<(), Error> {
-        positive("nominal_load_n", self.nominal_load_n)?;
-        finite("pky1", self.pky1)?;
-        if self.pky1 == 0.0 {
+    /// Lateral force (N, along vehicle +y) and its slope `dFy/dalpha` (N/rad) at zero camber,
+    /// slip `alpha` (rad, this model's sign) and load `fz` (N), of the tyre mounted on `side`.
+    #[must_use]
+    pub fn force_and_slope(&self, side: TyreSide, alpha: f64, fz: f64) -> (f64, f64) {
+        if side == self.tyre.tyre_side {
+            let (fy, slope) = self.tyre.pure_lateral_force(fz, -alpha, 0.0);
+            (fy, -slope)
+        } else {
+            // The mirror image: Fy(tan alpha_W) = -Fy_file(-tan alpha_W), tan alpha_W = -alpha.
+            let (fy, slope) = self.tyre.pure_lateral_force(fz, alpha, 0.0);
+            (-fy, -slope)
+        }
+    }
+
+    pub(crate) fn validate(&self, axle: &'static str) -> Result<(), Error> {
+        let fz0 = self.tyre.nominal_load_n;
+        positive(axle, fz0)?;
+        let c = self.cornering_stiffness(fz0);
+        if !(c.is_finite() && c > 0.0) {
             return Err(Error::InvalidParameter {
-                name: "pky1",
-                value: 0.0,
-                allowed: "must not be 0",
+                name: axle,
+                value: c,
+                allowed: "a tyre whose cornering stiffness at FNOMIN is finite and positive",
             });
         }
-        positive("pky2", self.pky2)?;
-        positive("pcy1", self.pcy1)?;
-        positive("pdy1", self.pdy1)?;
-        let e = finite("pey1", self.pey1)?;
-        if e > 1.0 {
-            return Err(Error::InvalidParameter {
-                name: "pey1",
-                value: e,
-                allowed: "must be <= 1",
-            });
+        if let CamberStiffness::PerLoad { per_rad } = self.camber {
+            non_negative("camber_stiffness_per_load_per_rad", per_rad)?;
         }
-        non_negative(
-            "camber_stiffness_per_load_per_rad",
-            self.camber_stiffness_per_load_per_rad,
-        )?;
         Ok(())
     }
 }
@@ -133,11 +191,13 @@ pub struct LoadTransfer {
     pub unsprung_cg_height_m: f64,
 }
 
-/// The non-linear tyre option: a Magic Formula tyre on every wheel and the load transfer.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// The non-linear tyre option: a Magic Formula tyre per axle and the load transfer.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NonlinearTyres {
-    /// The tyre (the same on all four wheels).
-    pub tyre: MagicFormulaLateral,
+    /// The front tyre (both front wheels).
+    pub front: LateralTyre,
+    /// The rear tyre (both rear wheels).
+    pub rear: LateralTyre,
     /// Load-transfer geometry.
     pub load_transfer: LoadTransfer,
 }
@@ -191,14 +251,25 @@ impl NonlinearTyres {
         let mut q = *p;
         for (axle, ap) in [(Axle::Front, &mut q.front), (Axle::Rear, &mut q.rear)] {
             let fz = Self::static_load_n(p, axle);
-            ap.cornering_stiffness_n_per_rad = self.tyre.cornering_stiffness(fz);
-            ap.camber_stiffness_n_per_rad = self.tyre.camber_stiffness_per_load_per_rad * fz;
+            let tyre = self.tyre(axle);
+            ap.cornering_stiffness_n_per_rad = tyre.cornering_stiffness(fz);
+            ap.camber_stiffness_n_per_rad = tyre.camber_stiffness(fz);
         }
         q
     }
 
+    /// The tyre of `axle`.
+    #[must_use]
+    pub fn tyre(&self, axle: Axle) -> &LateralTyre {
+        match axle {
+            Axle::Front => &self.front,
+            Axle::Rear => &self.rear,
+        }
+    }
+
     pub(crate) fn validate(&self) -> Result<(), Error> {
-        self.tyre.validate()?;
+        self.front.validate("front tyre")?;
+        self.rear.validate("rear tyre")?;
         let lt = &self.load_transfer;
         positive("track_front_m", lt.track_front_m)?;
         positive("track_rear_m", lt.track_rear_m)?;
@@ -232,7 +303,8 @@ pub(crate) fn levers(p: &VehicleParams) -> (f64, f64) {
 
 /// Force of one wheel, solving the compliance loop by Newton.
 fn wheel_force(
-    tyre: &MagicFormulaLateral,
+    tyre: &LateralTyre,
+    side: TyreSide,
     ap: &AxleParams,
     slip_rad: f64,
     incl_rad: f64,
@@ -240,10 +312,10 @@ fn wheel_force(
 ) -> f64 {
     let s = ap.compliance_steer_rad_per_n();
     let g = ap.kc.lateral_compliance_camber_rad_per_n;
-    let cg = tyre.camber_stiffness_per_load_per_rad * fz;
-    let mut f = tyre.force_and_slope(slip_rad, fz).0 + cg * incl_rad;
+    let cg = tyre.camber_stiffness(fz);
+    let mut f = tyre.force_and_slope(side, slip_rad, fz).0 + cg * incl_rad;
     for _ in 0..50 {
-        let (fy, slope) = tyre.force_and_slope(slip_rad + s * f, fz);
+        let (fy, slope) = tyre.force_and_slope(side, slip_rad + s * f, fz);
         let res = f - fy - cg * (incl_rad + g * f);
         let der = 1.0 - slope * s - cg * g;
         if der.abs() < 1e-12 {
@@ -311,19 +383,22 @@ pub fn axle_slip_angle(
             load_n: fz_in,
         });
     }
+    let tyre = nt.tyre(axle);
     let eps_phi = ap.kc.roll_steer * phi;
     let gam_phi = ap.kc.roll_camber * phi;
     // Outer = right wheel: toe-in steers it left (+), ISO camber inclines it towards -y.
     let total = |alpha: f64| {
         let right = wheel_force(
-            &nt.tyre,
+            tyre,
+            TyreSide::Right,
             ap,
             alpha + align.toe_in_rad + eps_phi,
             -align.camber_rad + gam_phi,
             fz_out,
         );
         let left = wheel_force(
-            &nt.tyre,
+            tyre,
+            TyreSide::Left,
             ap,
             alpha - align.toe_in_rad + eps_phi,
             align.camber_rad + gam_phi,
@@ -378,15 +453,19 @@ pub fn axle_slip_angle(
 mod tests {
     use super::*;
 
-    fn tyre() -> MagicFormulaLateral {
-        MagicFormulaLateral {
-            nominal_load_n: 4850.0,
-            pky1: -21.92,
-            pky2: 2.0012,
-            pcy1: 1.3507,
-            pdy1: 1.0489,
-            pey1: -1.0,
-            camber_stiffness_per_load_per_rad: 1.0,
+    fn tyre() -> LateralTyre {
+        LateralTyre {
+            tyre: LateralCoefficients {
+                nominal_load_n: 4850.0,
+                pky1: -21.92,
+                pky2: 2.0012,
+                pcy1: 1.3507,
+                pdy1: 1.0489,
+                pey1: -1.0,
+                unloaded_radius_m: 0.344,
+            }
+            .tyre(),
+            camber: CamberStiffness::PerLoad { per_rad: 1.0 },
         }
     }
 
@@ -395,26 +474,45 @@ mod tests {
         // 21.92 * 4850 * sin(2 atan(3770 / (2.0012 * 4850))).
         let t = tyre();
         let by_hand = 21.92 * 4850.0 * (2.0 * (3770.0_f64 / (2.0012 * 4850.0)).atan()).sin();
-        assert!((t.cornering_stiffness(3770.0) - by_hand).abs() < 1e-9 * by_hand);
+        assert!((t.cornering_stiffness(3770.0) - by_hand).abs() < 1e-12 * by_hand);
         // About 71.7 kN/rad, the vehicle file's comment.
         assert!((by_hand - 71_700.0).abs() < 300.0);
+        assert!((t.camber_stiffness(3770.0) - 3770.0).abs() < 1e-12 * 3770.0);
+    }
+
+    /// The Magic Formula written out plainly (Pacejka 2012, eq 4.E19 with zero shifts), in this
+    /// model's signs: `D sin(C atan(B a - E (B a - atan(B a))))`, `B = C_alpha / (C D)`.
+    fn by_hand(alpha: f64, fz: f64) -> f64 {
+        let (c, d, e) = (1.3507, 1.0489 * fz, -1.0);
+        let b = 21.92 * 4850.0 * (2.0 * (fz / (2.0012 * 4850.0)).atan()).sin() / (c * d);
+        let ba = b * alpha;
+        d * (c * (ba - e * (ba - ba.atan())).atan()).sin()
     }
 
     #[test]
-    fn slope_matches_central_difference_and_peak_is_mu_fz() {
+    fn force_is_the_magic_formula_on_both_sides_and_slope_its_derivative() {
         let t = tyre();
-        for &a in &[0.0, 0.02, 0.08, 0.2] {
-            let h = 1e-6;
-            let fd = (t.force_and_slope(a + h, 4000.0).0 - t.force_and_slope(a - h, 4000.0).0)
-                / (2.0 * h);
-            let an = t.force_and_slope(a, 4000.0).1;
-            assert!(
-                (fd - an).abs() < 1e-5 * an.abs().max(1.0),
-                "{a}: {fd} vs {an}"
-            );
+        for &a in &[-0.1, 0.0, 0.02, 0.08, 0.2] {
+            for side in [TyreSide::Left, TyreSide::Right] {
+                let (fy, slope) = t.force_and_slope(side, a, 4000.0);
+                let want = by_hand(a, 4000.0);
+                assert!(
+                    (fy - want).abs() < 1e-9 * want.abs().max(1.0),
+                    "{a}: {fy} vs {want}"
+                );
+                let h = 1e-6;
+                let fd = (by_hand(a + h, 4000.0) - by_hand(a - h, 4000.0)) / (2.0 * h);
+                assert!(
+                    (fd - slope).abs() < 1e-5 * slope.abs().max(1.0),
+                    "{a}: {fd} vs {slope}"
+                );
+            }
         }
         let peak = (0..2000)
-            .map(|i| t.force_and_slope(f64::from(i) * 1e-3, 4000.0).0)
+            .map(|i| {
+                t.force_and_slope(TyreSide::Left, f64::from(i) * 1e-3, 4000.0)
+                    .0
+            })
             .fold(0.0, f64::max);
         assert!((peak - 1.0489 * 4000.0).abs() < 1e-3 * 4000.0);
     }

@@ -63,12 +63,19 @@ fn curves_bend_towards_the_limit() {
 
 /// d(BCD)/dFz of the Magic Formula, by hand:
 /// |pky1| Fz0 cos(2 atan(x)) 2 / (1 + x^2) / (pky2 Fz0) with x = Fz / (pky2 Fz0).
-fn dc_dfz(nt: &NonlinearTyres, fz: f64) -> f64 {
-    let t = &nt.tyre;
-    let x = fz / (t.pky2 * t.nominal_load_n);
-    t.pky1.abs() * t.nominal_load_n * (2.0 * x.atan()).cos() * 2.0
-        / (1.0 + x * x)
-        / (t.pky2 * t.nominal_load_n)
+/// The example tyre's `FNOMIN`, `PKY1`, `PKY2` (sedan.toml `[tyres]`).
+const FZ0: f64 = 4850.0;
+const PKY1: f64 = -21.92;
+const PKY2: f64 = 2.0012;
+
+fn dc_dfz(fz: f64) -> f64 {
+    let x = fz / (PKY2 * FZ0);
+    PKY1.abs() * FZ0 * (2.0 * x.atan()).cos() * 2.0 / (1.0 + x * x) / (PKY2 * FZ0)
+}
+
+/// `|PKY1| Fz0 sin(2 atan(Fz / (PKY2 Fz0)))`, by hand.
+fn c_alpha(fz: f64) -> f64 {
+    PKY1.abs() * FZ0 * (2.0 * (fz / (PKY2 * FZ0)).atan()).sin()
 }
 
 #[test]
@@ -101,7 +108,7 @@ fn toe_in_reduces_axle_slip_by_the_load_transfer_term() {
         + lt.unsprung_mass_front_kg * lt.unsprung_cg_height_m * ay)
         / lt.track_front_m;
     let fz = NonlinearTyres::static_load_n(&p, Axle::Front);
-    let expected = -dc_dfz(&nt, fz) * dfz * toe / nt.tyre.cornering_stiffness(fz);
+    let expected = -dc_dfz(fz) * dfz * toe / c_alpha(fz);
     assert!(toe_in < zero);
     assert_relative_eq!(toe_in - zero, expected, max_relative = 0.02);
 }
