@@ -63,6 +63,42 @@ pub enum VehicleError {
         value: f64,
     },
 
+    /// A `.tir` file the vehicle names (`tyres.front_tir`, `tyres.rear_tir`) that the caller
+    /// could not read.
+    #[error("`{path}` = {file:?}: cannot read the .tir file: {message}")]
+    TyreFileUnreadable {
+        /// Path of the key naming the file.
+        path: String,
+        /// The file as the vehicle file names it.
+        file: String,
+        /// Why it could not be read.
+        message: String,
+    },
+
+    /// A `.tir` file the vehicle names that is not a valid PAC2002 property file (the tyre
+    /// crate's error names the line and key).
+    #[error("`{path}` = {file:?}: {source}")]
+    TyreFile {
+        /// Path of the key naming the file.
+        path: String,
+        /// The file as the vehicle file names it.
+        file: String,
+        /// The tyre crate's error.
+        source: kandc_tyre::Error,
+    },
+
+    /// A vehicle that names a `.tir` file whose text was not supplied: parse it with
+    /// [`crate::parse_vehicle_with_tyres`].
+    #[error(
+        "`{path}` = {file:?}: the .tir file was not read (the vehicle must be parsed with its tyre files)"
+    )]
+    TyreFileNotRead {
+        /// Path of the key naming the file.
+        path: String,
+        /// The file as the vehicle file names it.
+        file: String,
+    },
+
     /// A number outside its allowed range (zero or negative lengths, masses, stiffnesses…).
     #[error("`{path}` = {value} is not allowed: it must be {allowed}")]
     OutOfRange {
@@ -200,6 +236,9 @@ impl VehicleError {
             | Self::InvalidValue { path, .. }
             | Self::NotFinite { path, .. }
             | Self::OutOfRange { path, .. }
+            | Self::TyreFileUnreadable { path, .. }
+            | Self::TyreFile { path, .. }
+            | Self::TyreFileNotRead { path, .. }
             | Self::NotGreater { path, .. }
             | Self::CoincidentPoints { path, .. }
             | Self::ZeroVector { path, .. }

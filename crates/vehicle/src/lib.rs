@@ -84,11 +84,11 @@ pub use compliance_kc::{ComplianceKc, chain_of, resolve_vehicle, vehicle_chain};
 pub use error::Error;
 pub use file_error::VehicleError;
 pub use kc::{KcModel, StiffnessId};
-pub use parse::parse_vehicle;
+pub use parse::{parse_vehicle, parse_vehicle_with_tyres};
 pub use resolve::{ResolvedBushing, ResolvedTyre, ResolvedVehicle, STANDARD_GRAVITY_M_PER_S2};
 pub use schema::{
     AntiRollBar, Axle, Body, BushingSpec, Damper, FrontKind, FrontSuspension, MemberDamper,
     MemberSpring, RearKind, RearSuspension, SCHEMA_VERSION, Spring, Steering, TestConditions,
-    Tyres, Vehicle,
+    TirFiles, Tyres, Vehicle,
 };
 pub use validate::{LENGTH_TOLERANCE_M, MIN_POINT_SEPARATION_M};

@@ -20,12 +20,12 @@
 //! axis joins the two roll centres; `VehicleParams::with_roll_centres` takes its height under
 //! the CG, `h_ra = (b h_rf + a h_rr) / L`, and gives `h_s = h_s,cg - h_ra`.
 
-use kandc_handling3dof::tyre::{LoadTransfer, MagicFormulaLateral, NonlinearTyres};
+use kandc_handling3dof::tyre::{LoadTransfer, NonlinearTyres};
 use kandc_handling3dof::{AxleParams, VehicleParams};
 use kandc_kinematics::{AxleKc, Method, Suspension, VehicleKc};
 
 use crate::error::Error;
-use crate::{ResolvedTyre, ResolvedVehicle, Vehicle};
+use crate::{Axle, ResolvedTyre, ResolvedVehicle, Vehicle, VehicleError};
 
 /// Roll damping of each axle, N m s/rad.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -174,21 +174,15 @@ pub fn handling_params_from_kc(
 /// The file gives one unsprung mass for the whole car; it is split between the axles in
 /// proportion to the static axle loads (`m_u b / L` front, `m_u a / L` rear), with its centre
 /// at the wheel-centre height (the loaded radius).
-#[must_use]
-pub fn nonlinear_tyres(v: &Vehicle, kc: &VehicleKc) -> NonlinearTyres {
+///
+/// Fails as [`crate::Tyres::lateral_tyre`] does (a `.tir` not read).
+pub fn nonlinear_tyres(v: &Vehicle, kc: &VehicleKc) -> Result<NonlinearTyres, VehicleError> {
     let t = &v.tyres;
     let b = &v.body;
     let l = b.cg_to_front_axle_m + b.cg_to_rear_axle_m;
-    NonlinearTyres {
-        tyre: MagicFormulaLateral {
-            nominal_load_n: t.nominal_load_n,
-            pky1: t.pky1,
-            pky2: t.pky2,
-            pcy1: t.pcy1,
-            pdy1: t.pdy1,
-            pey1: t.pey1,
-            camber_stiffness_per_load_per_rad: t.camber_stiffness_per_load,
-        },
+    Ok(NonlinearTyres {
+        front: t.lateral_tyre(Axle::Front)?,
+        rear: t.lateral_tyre(Axle::Rear)?,
         load_transfer: LoadTransfer {
             track_front_m: v.front.track_m,
             track_rear_m: v.rear.track_m,
@@ -198,5 +192,5 @@ pub fn nonlinear_tyres(v: &Vehicle, kc: &VehicleKc) -> NonlinearTyres {
             unsprung_mass_rear_kg: b.unsprung_mass_kg * b.cg_to_front_axle_m / l,
             unsprung_cg_height_m: t.loaded_radius_m,
         },
-    }
+    })
 }

@@ -14,6 +14,54 @@ pub fn parse_vehicle(text: &str) -> Result<Vehicle, VehicleError> {
     Ok(vehicle)
 }
 
+/// [`parse_vehicle`] for a vehicle that may name `.tir` files ([`parse_vehicle`] refuses one
+/// that does, with [`VehicleError::TyreFileNotRead`]): the field checks, then each `.tir` file the vehicle names (`tyres.front_tir`,
+/// `tyres.rear_tir`): `read` is given the path as the file writes it (relative to the vehicle
+/// file's folder: the caller resolves it, this crate does no IO) and returns its text or why
+/// it could not; the text is parsed by [`kandc_tyre::parse_tir`] into
+/// [`crate::Tyres::tir_files`]. A file named by both axles is read once.
+///
+/// Errors: [`VehicleError::TyreFileUnreadable`] when `read` fails,
+/// [`VehicleError::TyreFile`] (with the `.tir` line and key) when the text is not a valid
+/// PAC2002 file, both naming the vehicle file's key.
+pub fn parse_vehicle_with_tyres(
+    text: &str,
+    mut read: impl FnMut(&str) -> Result<String, String>,
+) -> Result<Vehicle, VehicleError> {
+    let mut vehicle = deserialize_vehicle(text)?;
+    vehicle.check_fields()?;
+    let t = &vehicle.tyres;
+    let front = load_tir(t.front_tir.as_deref(), "tyres.front_tir", &mut read)?;
+    let rear = match (&t.rear_tir, &t.front_tir, &front) {
+        (Some(r), Some(f), Some(parsed)) if r == f => Some(parsed.clone()),
+        _ => load_tir(t.rear_tir.as_deref(), "tyres.rear_tir", &mut read)?,
+    };
+    vehicle.tyres.tir_files = crate::TirFiles { front, rear };
+    vehicle.validate()?;
+    Ok(vehicle)
+}
+
+fn load_tir(
+    file: Option<&str>,
+    path: &str,
+    read: &mut impl FnMut(&str) -> Result<String, String>,
+) -> Result<Option<Box<kandc_tyre::TirFile>>, VehicleError> {
+    let Some(file) = file else {
+        return Ok(None);
+    };
+    let text = read(file).map_err(|message| VehicleError::TyreFileUnreadable {
+        path: path.to_owned(),
+        file: file.to_owned(),
+        message,
+    })?;
+    let tir = kandc_tyre::parse_tir(&text).map_err(|source| VehicleError::TyreFile {
+        path: path.to_owned(),
+        file: file.to_owned(),
+        source,
+    })?;
+    Ok(Some(Box::new(tir)))
+}
+
 /// Syntax and structure only, without validation (for the tests of the validation).
 pub(crate) fn deserialize_vehicle(text: &str) -> Result<Vehicle, VehicleError> {
     let deserializer = toml::Deserializer::parse(text).map_err(|e| syntax_error(text, &e))?;

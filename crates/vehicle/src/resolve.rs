@@ -5,6 +5,8 @@ use kandc_bushing::{BushStiffness, Bushing6, LocalStiffness, bush_frame_from_axi
 use nalgebra::{Point3, Rotation3, Vector3};
 use serde::{Serialize, Serializer};
 
+use kandc_handling3dof::tyre::{CamberStiffness, LateralCoefficients, LateralTyre};
+
 use crate::{Axle, Tyres, Vehicle, VehicleError};
 
 /// Standard acceleration of gravity, m/s^2 (ISO 80000-3; CGPM 1901).
@@ -36,43 +38,46 @@ pub struct ResolvedVehicle {
     pub bushings: Vec<ResolvedBushing>,
 }
 
-/// One tyre's linear properties at its static load.
+/// One tyre's linear properties at its static load, in the handling model's signs
+/// (positive stiffnesses; see `kandc_handling3dof::tyre` for how they map onto the tyre's
+/// TYDEX W axes).
 ///
 /// # References
 /// Pacejka, *Tire and Vehicle Dynamics*, 3rd ed. (2012): eq. 4.E25 (PAC2002 cornering
-/// stiffness) and section 3.2 (camber stiffness, pneumatic trail).
+/// stiffness), 4.E23 (peak friction), section 3.2 (camber stiffness, pneumatic trail).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ResolvedTyre {
     /// The axle the tyre is on.
     pub axle: Axle,
     /// Static vertical load `Fz` of one tyre. Unit: N.
     pub static_load_n: f64,
-    /// Cornering stiffness `C_alpha = |PKY1| FNOMIN sin(2 atan(Fz / (PKY2 FNOMIN)))`
-    /// (PAC2002 at zero camber, scaling factors 1). Unit: N/rad (positive).
+    /// Cornering stiffness `C_alpha = -Kyα(Fz, 0)` of the axle's PAC2002 tyre
+    /// ([`kandc_tyre::Pac2002::cornering_stiffness`]); for the inline tyre
+    /// `|PKY1| FNOMIN sin(2 atan(Fz / (PKY2 FNOMIN)))`. Unit: N/rad (positive).
     pub cornering_stiffness_n_per_rad: f64,
-    /// Camber stiffness `C_gamma = camber_stiffness_per_load * Fz`. Unit: N/rad.
+    /// Camber stiffness: `camber_stiffness_per_load * Fz` for the inline tyre, the `.tir`
+    /// tyre's `-Kyγ(Fz)` otherwise. Unit: N/rad.
     pub camber_stiffness_n_per_rad: f64,
     /// Small-slip aligning stiffness `C_alpha * t_p` (aligning moment `Mz = -t_p Fy`).
     /// Unit: N m/rad.
     pub aligning_stiffness_nm_per_rad: f64,
-    /// Peak lateral force `PDY1 * Fz` at zero camber. Unit: N.
+    /// Peak lateral force `μy Fz` at zero camber (4.E22-4.E23; `PDY1 Fz` for the inline
+    /// tyre). Unit: N.
     pub peak_lateral_force_n: f64,
 }
 
 impl ResolvedTyre {
-    /// A tyre of `tyres` at vertical load `fz_n` (N) on `axle`.
+    /// `tyre` on `axle` at vertical load `fz_n` (N), with pneumatic trail `trail_m` (m).
     #[must_use]
-    pub fn at_load(tyres: &Tyres, axle: Axle, fz_n: f64) -> Self {
-        let fz0 = tyres.nominal_load_n;
-        // Pacejka (2012) eq. 4.E25 with gamma = 0, lambda = 1, PKY3 unused.
-        let c_alpha = tyres.pky1.abs() * fz0 * (2.0 * (fz_n / (tyres.pky2 * fz0)).atan()).sin();
+    pub fn at_load(tyre: &LateralTyre, axle: Axle, fz_n: f64, trail_m: f64) -> Self {
+        let c_alpha = tyre.cornering_stiffness(fz_n);
         Self {
             axle,
             static_load_n: fz_n,
             cornering_stiffness_n_per_rad: c_alpha,
-            camber_stiffness_n_per_rad: tyres.camber_stiffness_per_load * fz_n,
-            aligning_stiffness_nm_per_rad: c_alpha * tyres.pneumatic_trail_m,
-            peak_lateral_force_n: tyres.pdy1 * fz_n,
+            camber_stiffness_n_per_rad: tyre.camber_stiffness(fz_n),
+            aligning_stiffness_nm_per_rad: c_alpha * trail_m,
+            peak_lateral_force_n: tyre.tyre.friction_coefficients(fz_n, 0.0).1 * fz_n,
         }
     }
 
@@ -93,6 +98,65 @@ impl ResolvedTyre {
             ),
             ("peak_lateral_force_n", self.peak_lateral_force_n),
         ]
+    }
+}
+
+impl Tyres {
+    /// The key that names `axle`'s tyre: `tyres.front_tir` / `tyres.rear_tir`, or `tyres`
+    /// for the inline tyre.
+    #[must_use]
+    pub fn tyre_path(&self, axle: Axle) -> &'static str {
+        match (axle, &self.front_tir, &self.rear_tir) {
+            (Axle::Front, Some(_), _) => "tyres.front_tir",
+            (Axle::Rear, _, Some(_)) => "tyres.rear_tir",
+            _ => "tyres",
+        }
+    }
+
+    /// The handling model's tyre of `axle`: the parsed `.tir` (camber stiffness the tyre's
+    /// `-Kyγ`), or the inline coefficients as a PAC2002 tyre (camber stiffness
+    /// `camber_stiffness_per_load * Fz`). Fails when the `.tir` was not read
+    /// ([`crate::parse_vehicle_with_tyres`]) or an inline key is missing.
+    pub fn lateral_tyre(&self, axle: Axle) -> Result<LateralTyre, VehicleError> {
+        let (file, parsed) = match axle {
+            Axle::Front => (&self.front_tir, &self.tir_files.front),
+            Axle::Rear => (&self.rear_tir, &self.tir_files.rear),
+        };
+        if let Some(file) = file {
+            return match parsed {
+                Some(tir) => Ok(LateralTyre {
+                    tyre: tir.tyre,
+                    camber: CamberStiffness::FromTyre,
+                }),
+                None => Err(VehicleError::TyreFileNotRead {
+                    path: self.tyre_path(axle).to_owned(),
+                    file: file.clone(),
+                }),
+            };
+        }
+        let need = |path: &str, v: Option<f64>| {
+            v.ok_or_else(|| VehicleError::MissingField {
+                path: path.to_owned(),
+            })
+        };
+        Ok(LateralTyre {
+            tyre: LateralCoefficients {
+                nominal_load_n: need("tyres.nominal_load_n", self.nominal_load_n)?,
+                pky1: need("tyres.pky1", self.pky1)?,
+                pky2: need("tyres.pky2", self.pky2)?,
+                pcy1: need("tyres.pcy1", self.pcy1)?,
+                pdy1: need("tyres.pdy1", self.pdy1)?,
+                pey1: need("tyres.pey1", self.pey1)?,
+                unloaded_radius_m: self.unloaded_radius_m,
+            }
+            .tyre(),
+            camber: CamberStiffness::PerLoad {
+                per_rad: need(
+                    "tyres.camber_stiffness_per_load",
+                    self.camber_stiffness_per_load,
+                )?,
+            },
+        })
     }
 }
 
@@ -185,11 +249,33 @@ impl Vehicle {
         let rear_axle_load_n = weight_n * self.body.cg_to_front_axle_m / l;
         derived("body.sprung_mass_kg", front_axle_load_n, "front axle load")?;
         derived("body.sprung_mass_kg", rear_axle_load_n, "rear axle load")?;
-        let front_tyre = ResolvedTyre::at_load(&self.tyres, Axle::Front, 0.5 * front_axle_load_n);
-        let rear_tyre = ResolvedTyre::at_load(&self.tyres, Axle::Rear, 0.5 * rear_axle_load_n);
+        let trail = self.tyres.pneumatic_trail_m;
+        let front_tyre = ResolvedTyre::at_load(
+            &self.tyres.lateral_tyre(Axle::Front)?,
+            Axle::Front,
+            0.5 * front_axle_load_n,
+            trail,
+        );
+        let rear_tyre = ResolvedTyre::at_load(
+            &self.tyres.lateral_tyre(Axle::Rear)?,
+            Axle::Rear,
+            0.5 * rear_axle_load_n,
+            trail,
+        );
         for tyre in [&front_tyre, &rear_tyre] {
+            let path = self.tyres.tyre_path(tyre.axle);
             for (what, value) in tyre.values() {
-                derived("tyres", value, &format!("{} tyre {what}", tyre.axle))?;
+                derived(path, value, &format!("{} tyre {what}", tyre.axle))?;
+            }
+            if tyre.cornering_stiffness_n_per_rad <= 0.0 {
+                return Err(VehicleError::OutOfRange {
+                    path: path.to_owned(),
+                    value: tyre.cornering_stiffness_n_per_rad,
+                    allowed: format!(
+                        "a tyre whose cornering stiffness at the {} static load {:.6e} N is positive (PKY1 < 0 in TYDEX W axes)",
+                        tyre.axle, tyre.static_load_n
+                    ),
+                });
             }
         }
         let bushings = self.derive_bushings()?;

@@ -89,8 +89,17 @@ impl TestConditions {
     }
 }
 
-/// Tyre data (`[tyres]`): Pacejka 2002 (PAC2002) lateral parameters at zero camber with all
-/// scaling factors 1, and the linear data the handling model needs.
+/// Tyre data (`[tyres]`): each axle's tyre, and the linear data the handling model needs.
+///
+/// An axle's tyre is either a PAC2002 property file (`front_tir`, `rear_tir`: a path relative
+/// to the vehicle file's folder, read by the caller, see [`crate::parse_vehicle_with_tyres`])
+/// or, for an axle without one, the inline PAC2002 lateral coefficients `nominal_load_n`,
+/// `pky1`, `pky2`, `pcy1`, `pdy1`, `pey1` (every other coefficient 0 and every scaling factor
+/// 1, as for a key a `.tir` lacks) with the camber stiffness `camber_stiffness_per_load`.
+/// The inline keys are required when an axle has no `.tir` and refused when both have one.
+/// With a `.tir` the camber stiffness is the file's `-Kyγ` (Pacejka 2012, §4.3.2, from
+/// 4.E27-4.E28). The radii, vertical stiffness and pneumatic trail are always the vehicle
+/// file's.
 ///
 /// # References
 /// Pacejka, *Tire and Vehicle Dynamics*, 3rd ed. (2012), section 4.3.2 (Magic Formula 2002,
@@ -98,22 +107,37 @@ impl TestConditions {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Tyres {
-    /// Nominal (rated) load `FNOMIN`. Unit: N.
-    pub nominal_load_n: f64,
-    /// `PKY1`, maximum of the cornering stiffness over `FNOMIN` (dimensionless, non-zero; the
-    /// PAC2002 sign convention makes it negative, only its magnitude is used).
-    pub pky1: f64,
-    /// `PKY2`, the load at which the cornering stiffness peaks, over `FNOMIN` (positive).
-    pub pky2: f64,
-    /// `PCY1`, shape factor C of the lateral force (positive).
-    pub pcy1: f64,
-    /// `PDY1`, peak lateral friction coefficient at `FNOMIN` (positive).
-    pub pdy1: f64,
-    /// `PEY1`, curvature factor E of the lateral force (at most 1, Pacejka section 4.3.2).
-    pub pey1: f64,
-    /// Camber stiffness per unit vertical load: camber thrust `C_gamma gamma` with
-    /// `C_gamma = camber_stiffness_per_load * Fz`. Unit: N/rad per N, i.e. 1/rad (>= 0).
-    pub camber_stiffness_per_load: f64,
+    /// PAC2002 property file of the front tyres, relative to the vehicle file's folder.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub front_tir: Option<String>,
+    /// PAC2002 property file of the rear tyres, relative to the vehicle file's folder.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rear_tir: Option<String>,
+    /// Inline tyre: nominal (rated) load `FNOMIN`. Unit: N.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nominal_load_n: Option<f64>,
+    /// Inline tyre: `PKY1`, maximum of the cornering stiffness over `FNOMIN` (dimensionless,
+    /// negative in the TYDEX W axes of the PAC2002 convention).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pky1: Option<f64>,
+    /// Inline tyre: `PKY2`, the load at which the cornering stiffness peaks, over `FNOMIN`
+    /// (positive).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pky2: Option<f64>,
+    /// Inline tyre: `PCY1`, shape factor C of the lateral force (positive).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pcy1: Option<f64>,
+    /// Inline tyre: `PDY1`, peak lateral friction coefficient at `FNOMIN` (positive).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pdy1: Option<f64>,
+    /// Inline tyre: `PEY1`, curvature factor E of the lateral force (at most 1, Pacejka
+    /// section 4.3.2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pey1: Option<f64>,
+    /// Inline tyre: camber stiffness per unit vertical load, camber thrust `C_gamma gamma`
+    /// with `C_gamma = camber_stiffness_per_load * Fz`. Unit: N/rad per N, i.e. 1/rad (>= 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camber_stiffness_per_load: Option<f64>,
     /// Pneumatic trail at small slip angles. Unit: m (positive).
     pub pneumatic_trail_m: f64,
     /// Unloaded (free) radius. Unit: m (above `loaded_radius_m`).
@@ -122,6 +146,19 @@ pub struct Tyres {
     pub loaded_radius_m: f64,
     /// Vertical stiffness. Unit: N/m.
     pub vertical_stiffness_n_per_m: f64,
+    /// The parsed `.tir` files named by `front_tir` and `rear_tir`, once the caller supplied
+    /// their texts ([`crate::parse_vehicle_with_tyres`]); not part of the file.
+    #[serde(skip)]
+    pub tir_files: TirFiles,
+}
+
+/// The parsed property files of a vehicle's tyres (see [`Tyres::tir_files`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TirFiles {
+    /// The front `.tir`, when `front_tir` is given and was read.
+    pub front: Option<Box<kandc_tyre::TirFile>>,
+    /// The rear `.tir`, when `rear_tir` is given and was read.
+    pub rear: Option<Box<kandc_tyre::TirFile>>,
 }
 
 /// Front suspension kinds this build knows (`front.kind`).

@@ -205,26 +205,39 @@ impl Vehicle {
 
     fn check_tyres(&self) -> Result {
         let t = &self.tyres;
-        positive("tyres.nominal_load_n", t.nominal_load_n)?;
-        range(
-            "tyres.pky1",
-            t.pky1,
-            t.pky1 != 0.0,
-            "non-zero (PAC2002 gives it negative)",
-        )?;
-        positive("tyres.pky2", t.pky2)?;
-        positive("tyres.pcy1", t.pcy1)?;
-        positive("tyres.pdy1", t.pdy1)?;
-        range(
-            "tyres.pey1",
-            t.pey1,
-            t.pey1 <= 1.0,
-            "at most 1 (Pacejka 2012, section 4.3.2)",
-        )?;
-        non_negative(
-            "tyres.camber_stiffness_per_load",
-            t.camber_stiffness_per_load,
-        )?;
+        for (key, given) in [
+            ("tyres.front_tir", &t.front_tir),
+            ("tyres.rear_tir", &t.rear_tir),
+        ] {
+            if given.as_deref().is_some_and(|f| f.trim().is_empty()) {
+                return Err(VehicleError::InvalidValue {
+                    path: key.into(),
+                    message: "the path of a .tir file must not be empty".into(),
+                });
+            }
+        }
+        let inline = [
+            ("tyres.nominal_load_n", t.nominal_load_n),
+            ("tyres.pky1", t.pky1),
+            ("tyres.pky2", t.pky2),
+            ("tyres.pcy1", t.pcy1),
+            ("tyres.pdy1", t.pdy1),
+            ("tyres.pey1", t.pey1),
+            (
+                "tyres.camber_stiffness_per_load",
+                t.camber_stiffness_per_load,
+            ),
+        ];
+        if t.front_tir.is_some() && t.rear_tir.is_some() {
+            if let Some((key, _)) = inline.iter().find(|(_, v)| v.is_some()) {
+                return Err(VehicleError::InvalidValue {
+                    path: (*key).into(),
+                    message: "both axles name a .tir (`tyres.front_tir`, `tyres.rear_tir`): the inline coefficients are not allowed".into(),
+                });
+            }
+        } else {
+            Self::check_inline_tyre(&inline)?;
+        }
         positive("tyres.pneumatic_trail_m", t.pneumatic_trail_m)?;
         positive("tyres.unloaded_radius_m", t.unloaded_radius_m)?;
         positive("tyres.loaded_radius_m", t.loaded_radius_m)?;
@@ -238,6 +251,35 @@ impl Vehicle {
             "tyres.vertical_stiffness_n_per_m",
             t.vertical_stiffness_n_per_m,
         )
+    }
+
+    /// The inline tyre's coefficients: each required, each in its range.
+    fn check_inline_tyre(inline: &[(&'static str, Option<f64>); 7]) -> Result {
+        let v = |i: usize| {
+            let (path, value) = inline[i];
+            value.ok_or_else(|| VehicleError::MissingField {
+                path: format!("{path} (an axle without a .tir takes the inline tyre)"),
+            })
+        };
+        positive("tyres.nominal_load_n", v(0)?)?;
+        let pky1 = v(1)?;
+        range(
+            "tyres.pky1",
+            pky1,
+            pky1 != 0.0,
+            "non-zero (PAC2002 gives it negative)",
+        )?;
+        positive("tyres.pky2", v(2)?)?;
+        positive("tyres.pcy1", v(3)?)?;
+        positive("tyres.pdy1", v(4)?)?;
+        let pey1 = v(5)?;
+        range(
+            "tyres.pey1",
+            pey1,
+            pey1 <= 1.0,
+            "at most 1 (Pacejka 2012, section 4.3.2)",
+        )?;
+        non_negative("tyres.camber_stiffness_per_load", v(6)?)
     }
 
     /// Track vs wheel-centre y, wheel centre above the origin at the loaded radius.
