@@ -148,7 +148,7 @@ pub(crate) fn handling_setup(text: &str) -> Result<Setup, kandc_vehicle::Error> 
     let v = &chain.resolved.vehicle;
     Ok(Setup {
         params,
-        tyres: kandc_vehicle::params::nonlinear_tyres(v, &kc),
+        tyres: kandc_vehicle::params::nonlinear_tyres(v, &kc)?,
         sweep_min_hz: v.test.sweep_min_hz,
         sweep_max_hz: v.test.sweep_max_hz,
     })

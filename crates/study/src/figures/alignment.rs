@@ -79,7 +79,8 @@ fn vehicle_model(
     let params = chain
         .params_of_kc(&kc)
         .map_err(analysis("the handling parameters"))?;
-    let tyres = nonlinear_tyres(&chain.resolved.vehicle, &kc);
+    let tyres = nonlinear_tyres(&chain.resolved.vehicle, &kc)
+        .map_err(|e| analysis("the non-linear tyres")(e.into()))?;
     Ok((params, tyres))
 }
 

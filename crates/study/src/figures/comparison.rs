@@ -104,7 +104,11 @@ fn steady(
 ) -> Result<Figure, FigureError> {
     let rows =
         |p: &VehicleParams, kc: &VehicleKc, which: &str| -> Result<Vec<(f64, f64)>, FigureError> {
-            let tyres = nonlinear_tyres(v, kc);
+            let tyres = nonlinear_tyres(v, kc).map_err(|e| FigureError::Analysis {
+                id: id.to_owned(),
+                stage: format!("{which}: the non-linear tyres"),
+                source: Box::new(e),
+            })?;
             let rows = hf::fig40_41(p, Some(&tyres)).map_err(analysis(id, which))?;
             Ok(rows
                 .iter()

@@ -131,11 +131,12 @@ fn hand_axles() -> [HandAxle; 2] {
     let k_phi = p.front.kc.roll_stiffness_n_m_per_rad + p.rear.kc.roll_stiffness_n_m_per_rad;
     let roll = ms * hs / (k_phi - ms * G * hs);
     let t = &v.tyres;
-    let fz0n = t.nominal_load_n;
-    let c_of = |fz: f64| t.pky1.abs() * fz0n * (2.0 * (fz / (t.pky2 * fz0n)).atan()).sin();
+    let fz0n = t.nominal_load_n.expect("the reference vehicle's tyre is inline");
+    let (pky1, pky2) = (t.pky1.unwrap(), t.pky2.unwrap());
+    let c_of = |fz: f64| pky1.abs() * fz0n * (2.0 * (fz / (pky2 * fz0n)).atan()).sin();
     let dc_of = |fz: f64| {
-        let x = fz / (t.pky2 * fz0n);
-        t.pky1.abs() * fz0n * (2.0 * x.atan()).cos() * 2.0 / (1.0 + x * x) / (t.pky2 * fz0n)
+        let x = fz / (pky2 * fz0n);
+        pky1.abs() * fz0n * (2.0 * x.atan()).cos() * 2.0 / (1.0 + x * x) / (pky2 * fz0n)
     };
     let mu = v.body.unsprung_mass_kg;
     let axle = |front: bool| {
@@ -154,7 +155,7 @@ fn hand_axles() -> [HandAxle; 2] {
             fz0,
             c: c_of(fz0),
             dc: dc_of(fz0),
-            k: t.camber_stiffness_per_load,
+            k: t.camber_stiffness_per_load.unwrap(),
             s: ap.kc.lateral_compliance_steer_rad_per_n
                 - ap.pneumatic_trail_m * ap.kc.aligning_compliance_steer_rad_per_n_m,
             g: ap.kc.lateral_compliance_camber_rad_per_n,
@@ -166,7 +167,7 @@ fn hand_axles() -> [HandAxle; 2] {
                 + mu * share * t.loaded_radius_m)
                 / track,
             roll,
-            b_factor: c_of(fz0) / (t.pcy1 * t.pdy1 * fz0),
+            b_factor: c_of(fz0) / (t.pcy1.unwrap() * t.pdy1.unwrap() * fz0),
         }
     };
     [axle(true), axle(false)]
