@@ -10,8 +10,8 @@ use anyhow::anyhow;
 
 use kandc_compliance::coefficients::axle_coefficients;
 use kandc_kinematics::AxleKc;
+use kandc_vehicle::Axle;
 use kandc_vehicle::suspension::axle_model;
-use kandc_vehicle::{Axle, parse_vehicle};
 
 use crate::failure::{CmdResult, Failure};
 use crate::output::{check_file_target, csv_records, emit, to_json};
@@ -65,9 +65,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     if let Some(out) = &args.out {
         check_file_target(out)?;
     }
-    let text =
-        crate::vehicle_source::vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
-    let resolved = parse_vehicle(&text)
+    let resolved = crate::vehicle_source::load_vehicle(args.vehicle.as_deref())
         .map_err(Failure::input)?
         .resolve()
         .map_err(Failure::input)?;

@@ -9,8 +9,8 @@ use kandc_compliance::coefficients::LinearSolver;
 use kandc_compliance::curves::{LoadKind, LoadMode, sweep};
 use kandc_compliance::solver::SolverSettings;
 use kandc_compliance::suspension::{Joints, Layout};
+use kandc_vehicle::Axle as VehicleAxle;
 use kandc_vehicle::suspension::{axle_model, suspension_model};
-use kandc_vehicle::{Axle as VehicleAxle, parse_vehicle};
 
 use crate::failure::{CmdResult, Failure};
 use crate::output::{check_file_target, csv_records, emit};
@@ -97,9 +97,8 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     if let Some(out) = &args.out {
         check_file_target(out)?;
     }
-    let text =
-        crate::vehicle_source::vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
-    let vehicle = parse_vehicle(&text).map_err(Failure::input)?;
+    let vehicle =
+        crate::vehicle_source::load_vehicle(args.vehicle.as_deref()).map_err(Failure::input)?;
     let resolved = vehicle.resolve().map_err(Failure::input)?;
     let axle = match args.axle {
         Axle::Front => VehicleAxle::Front,

@@ -122,8 +122,8 @@ impl Setup {
         path: Option<&std::path::Path>,
         speed_kmh: Option<f64>,
     ) -> Result<Self, Failure> {
-        let text = crate::vehicle_source::vehicle_text(path).map_err(Failure::input)?;
-        let mut s = handling_setup(&text).map_err(Failure::vehicle)?;
+        let vehicle = crate::vehicle_source::load_vehicle(path).map_err(Failure::input)?;
+        let mut s = handling_setup_of(&vehicle).map_err(Failure::vehicle)?;
         if let Some(v) = speed_kmh {
             if !(v.is_finite() && v > 0.0 && v <= 500.0) {
                 return Err(Failure::out_of_range(
@@ -141,8 +141,16 @@ impl Setup {
 
 /// The handling parameters and non-linear tyres of the vehicle file's text, with the
 /// suspension's own K&C at design (see the module doc).
+#[cfg(test)]
 pub(crate) fn handling_setup(text: &str) -> Result<Setup, kandc_vehicle::Error> {
-    let chain = kandc_vehicle::vehicle_chain(text)?;
+    handling_setup_of(&kandc_vehicle::parse_vehicle(text)?)
+}
+
+/// The handling setup of a parsed vehicle (its `.tir` files read).
+pub(crate) fn handling_setup_of(
+    vehicle: &kandc_vehicle::Vehicle,
+) -> Result<Setup, kandc_vehicle::Error> {
+    let chain = kandc_vehicle::chain_of(vehicle.resolve()?)?;
     let kc = chain.model.coefficients(&chain.design_scales())?;
     let params = chain.params_of_kc(&kc)?;
     let v = &chain.resolved.vehicle;
