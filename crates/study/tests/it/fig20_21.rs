@@ -131,7 +131,9 @@ fn hand_axles() -> [HandAxle; 2] {
     let k_phi = p.front.kc.roll_stiffness_n_m_per_rad + p.rear.kc.roll_stiffness_n_m_per_rad;
     let roll = ms * hs / (k_phi - ms * G * hs);
     let t = &v.tyres;
-    let fz0n = t.nominal_load_n.expect("the reference vehicle's tyre is inline");
+    let fz0n = t
+        .nominal_load_n
+        .expect("the reference vehicle's tyre is inline");
     let (pky1, pky2) = (t.pky1.unwrap(), t.pky2.unwrap());
     let c_of = |fz: f64| pky1.abs() * fz0n * (2.0 * (fz / (pky2 * fz0n)).atan()).sin();
     let dc_of = |fz: f64| {

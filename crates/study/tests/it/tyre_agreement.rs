@@ -21,11 +21,7 @@ fn resolver_and_nonlinear_tyre_give_the_same_cornering_stiffness() {
     let kc: VehicleKc = chain.model.coefficients(&chain.design_scales()).unwrap();
     let mf = nonlinear_tyres(&r.vehicle, &kc).unwrap().front;
     let t = &r.vehicle.tyres;
-    let (fz0, pky1, pky2) = (
-        t.nominal_load_n.unwrap(),
-        t.pky1.unwrap(),
-        t.pky2.unwrap(),
-    );
+    let (fz0, pky1, pky2) = (t.nominal_load_n.unwrap(), t.pky1.unwrap(), t.pky2.unwrap());
     let trail = t.pneumatic_trail_m;
     for fz in [1_000.0, 2_500.0, fz0, 5_000.0, 8_000.0] {
         let resolver =
