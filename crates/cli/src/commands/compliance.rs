@@ -8,8 +8,8 @@ use std::path::PathBuf;
 use kandc_compliance::curves::{LoadKind, LoadMode, sweep};
 use kandc_compliance::solver::SolverSettings;
 use kandc_compliance::suspension::{Joints, Layout};
+use kandc_vehicle::Axle as VehicleAxle;
 use kandc_vehicle::suspension::{axle_model, suspension_model};
-use kandc_vehicle::{Axle as VehicleAxle, parse_vehicle};
 
 use crate::failure::{CmdResult, Failure};
 use crate::output::{check_file_target, csv_records, emit};
@@ -96,9 +96,8 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     if let Some(out) = &args.out {
         check_file_target(out)?;
     }
-    let text =
-        crate::vehicle_source::vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
-    let vehicle = parse_vehicle(&text).map_err(Failure::input)?;
+    let vehicle =
+        crate::vehicle_source::load_vehicle(args.vehicle.as_deref()).map_err(Failure::input)?;
     let resolved = vehicle.resolve().map_err(Failure::input)?;
     let axle = match args.axle {
         Axle::Front => VehicleAxle::Front,

@@ -5,4 +5,5 @@ mod checks;
 mod common;
 mod derivatives;
 mod null_space;
+mod tir;
 mod vehicle;
