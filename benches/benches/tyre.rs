@@ -1,5 +1,6 @@
 //! Benchmarks of kandc-tyre: one combined-slip evaluation of the Generic PAC2002 tyre (it has
-//! every combined-slip, Mx and My coefficient, so nothing is skipped), and parsing a `.tir`.
+//! every combined-slip, Mx and My coefficient, so nothing is skipped), in full and of `Fx`,
+//! `Fy`, `Mz` only, and parsing a `.tir`.
 
 use std::hint::black_box;
 
@@ -20,6 +21,9 @@ fn bench_evaluate(c: &mut Criterion) {
     };
     c.bench_function("tyre/combined_slip_evaluate", |b| {
         b.iter(|| black_box(black_box(&tyre).evaluate(black_box(&input))));
+    });
+    c.bench_function("tyre/combined_slip_fx_fy_mz", |b| {
+        b.iter(|| black_box(black_box(&tyre).evaluate_planar(black_box(&input))));
     });
     c.bench_function("tyre/cornering_stiffness", |b| {
         b.iter(|| black_box(black_box(&tyre).cornering_stiffness(black_box(30_000.0), 0.0)));

@@ -103,6 +103,7 @@
 mod coefficients;
 mod error;
 mod params;
+mod planar;
 mod relaxation;
 mod steady;
 mod stiffness;
@@ -114,6 +115,7 @@ pub use error::Error;
 pub use params::{
     FileVersion, Limits, Pac2002, SUPPORTED_VERSIONS, TirFile, TyreSide, UnusedEntry, parse_tir,
 };
+pub use planar::PlanarForces;
 pub use relaxation::RelaxedSlip;
 pub use steady::{Clamped, Evaluation, Forces, SlipInput};
 pub use tir::TirTable;

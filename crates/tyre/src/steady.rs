@@ -11,6 +11,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use crate::error::Error;
 use crate::params::{Pac2002, TyreSide};
+use crate::planar::{Planar, PlanarForces};
 
 /// The `ε` of (4.E16), (4.E26) and (4.E39) that keeps a divisor away from zero, in N or
 /// N/rad: far below any real `Cx Dx`, `Cy Dy` or `Kyα`, so it changes no result at a load a
@@ -31,17 +32,6 @@ pub(crate) fn sgn(x: f64) -> f64 {
 /// `x + ε sgn x` with `sgn 0 = +1`: a divisor kept away from zero on its own side.
 pub(crate) fn guard(x: f64) -> f64 {
     x + EPSILON.copysign(x)
-}
-
-/// `cos(arctan x) = 1/√(1 + x²)`, exactly, without the two transcendental calls.
-fn cos_atan(x: f64) -> f64 {
-    1.0 / (1.0 + x * x).sqrt()
-}
-
-/// The Magic Formula's inner argument `C arctan{B x − E (B x − arctan B x)}`.
-fn mf_arg(b: f64, c: f64, e: f64, x: f64) -> f64 {
-    let bx = b * x;
-    c * (bx - e * (bx - bx.atan())).atan()
 }
 
 /// One wheel's operating point, SI, in the tyre's TYDEX W axes (crate docs, "Axes and signs").
@@ -136,7 +126,7 @@ fn clamp(x: f64, lo: f64, hi: f64, flag: &mut bool) -> f64 {
 }
 
 impl SlipInput {
-    fn check(&self) -> Result<(), Error> {
+    pub(crate) fn check(&self) -> Result<(), Error> {
         for (name, v) in [
             ("fz_n", self.fz_n),
             ("slip_ratio", self.slip_ratio),
@@ -168,7 +158,7 @@ impl SlipInput {
 
 impl Pac2002 {
     /// Clamp the input into the validity ranges ([`crate::Limits`]), as MF-Tyre does.
-    fn clamped(&self, i: &SlipInput) -> (SlipInput, Clamped) {
+    pub(crate) fn clamped(&self, i: &SlipInput) -> (SlipInput, Clamped) {
         let l = &self.limits;
         let mut c = Clamped::default();
         let used = SlipInput {
@@ -247,118 +237,21 @@ impl Pac2002 {
 
     /// The equations at an input already checked and clamped, `Fz > 0`.
     /// Returns (combined forces, pure `Fx0`, pure `Fy0`).
-    #[allow(clippy::too_many_lines)] // Reason: one equation per line, in the book's order.
     fn forces(&self, i: &SlipInput) -> (Forces, f64, f64) {
         let p = &self.coefficients;
+        let Planar {
+            forces: PlanarForces {
+                fx_n: fx,
+                fy_n: fy,
+                mz_n_m: mz,
+            },
+            fx0,
+            fy0,
+            gamma,
+        } = self.planar(i);
         let fz = i.fz_n;
-        let kappa = i.slip_ratio;
         let r0 = self.unloaded_radius_m;
         let fz0 = self.nominal_load_n;
-        // (4.E1) scaled nominal load, (4.E2a) normalised load change.
-        let fz0p = p.lfzo * fz0;
-        let dfz = (fz - fz0p) / fz0p;
-        // (4.E3) α* = tan α (sgn Vcx = +1), (4.E4) γ* = sin γ, (4.E6) cos'α = Vcx/Vc = cos α.
-        let (sin_a, cos_a) = i.slip_angle_rad.sin_cos();
-        let alpha = sin_a / cos_a;
-        let gamma = i.camber_rad.sin();
-
-        // Longitudinal force, pure slip (4.E9)-(4.E18); PAC2002: γx = γ* λγx in (4.E13).
-        let gx = gamma * p.lgax;
-        let shx = (p.phx1 + p.phx2 * dfz) * p.lhx; // (4.E17)
-        let kx = kappa + shx; // (4.E10)
-        let cx = p.pcx1 * p.lcx; // (4.E11)
-        let mux = (p.pdx1 + p.pdx2 * dfz) * (1.0 - p.pdx3 * gx * gx) * p.lmux; // (4.E13)
-        let dx = mux * fz; // (4.E12)
-        let ex = ((p.pex1 + p.pex2 * dfz + p.pex3 * dfz * dfz) * (1.0 - p.pex4 * sgn(kx)) * p.lex)
-            .min(1.0); // (4.E14), Ex ≤ 1
-        let kxk = fz * (p.pkx1 + p.pkx2 * dfz) * (p.pkx3 * dfz).exp() * p.lkx; // (4.E15)
-        let bx = kxk / guard(cx * dx); // (4.E16)
-        let svx = fz * (p.pvx1 + p.pvx2 * dfz) * p.lvx * p.lmux; // (4.E18)
-        let fx0 = dx * mf_arg(bx, cx, ex, kx).sin() + svx; // (4.E9)
-
-        // Lateral force, pure slip (4.E19)-(4.E29); PAC2002: γy = γ* λγy.
-        let gy = gamma * p.lgay;
-        let kya = self.cornering_stiffness_at(fz, gy); // (4.E25), PAC2002 form
-        let shy = (p.phy1 + p.phy2 * dfz) * p.lhy + p.phy3 * gy; // (4.E27), PAC2002 form
-        let svy = fz * ((p.pvy1 + p.pvy2 * dfz) * p.lvy + (p.pvy3 + p.pvy4 * dfz) * gy) * p.lmuy; // (4.E28)-(4.E29), PAC2002 form
-        let ay = alpha + shy; // (4.E20)
-        let cy = p.pcy1 * p.lcy; // (4.E21)
-        let muy = (p.pdy1 + p.pdy2 * dfz) * (1.0 - p.pdy3 * gy * gy) * p.lmuy; // (4.E23)
-        let dy = muy * fz; // (4.E22)
-        let ey =
-            ((p.pey1 + p.pey2 * dfz) * (1.0 - (p.pey3 + p.pey4 * gy) * sgn(ay)) * p.ley).min(1.0); // (4.E24), PAC2002 form, Ey ≤ 1
-        let by = kya / guard(cy * dy); // (4.E26)
-        let fy0 = dy * mf_arg(by, cy, ey, ay).sin() + svy; // (4.E19)
-
-        // Longitudinal force, combined slip (4.E50)-(4.E57); PAC2002 has no rBx3 in (4.E54).
-        let bxa = p.rbx1 * cos_atan(p.rbx2 * kappa) * p.lxal; // (4.E54)
-        let cxa = p.rcx1; // (4.E55)
-        let exa = (p.rex1 + p.rex2 * dfz).min(1.0); // (4.E56), Exα ≤ 1
-        let shxa = p.rhx1; // (4.E57)
-        let alpha_s = alpha + shxa; // (4.E53)
-        let gxa = if bxa == 0.0 {
-            1.0 // (4.E51)-(4.E52) with Bxα = 0: cos 0 / cos 0
-        } else {
-            let gxa0 = mf_arg(bxa, cxa, exa, shxa).cos(); // (4.E52)
-            mf_arg(bxa, cxa, exa, alpha_s).cos() / gxa0 // (4.E51)
-        };
-        let fx = gxa * fx0; // (4.E50)
-
-        // Lateral force, combined slip (4.E58)-(4.E67); PAC2002 has no rBy4 in (4.E62).
-        let byk = p.rby1 * cos_atan(p.rby2 * (alpha - p.rby3)) * p.lyka; // (4.E62)
-        let cyk = p.rcy1; // (4.E63)
-        let eyk = (p.rey1 + p.rey2 * dfz).min(1.0); // (4.E64), Eyκ ≤ 1
-        let shyk = p.rhy1 + p.rhy2 * dfz; // (4.E65)
-        let kappa_s = kappa + shyk; // (4.E61)
-        let gyk = if byk == 0.0 {
-            1.0 // (4.E59)-(4.E60) with Byκ = 0: cos 0 / cos 0
-        } else {
-            let gyk0 = mf_arg(byk, cyk, eyk, shyk).cos(); // (4.E60)
-            mf_arg(byk, cyk, eyk, kappa_s).cos() / gyk0 // (4.E59)
-        };
-        let dvyk = muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * cos_atan(p.rvy4 * alpha); // (4.E67)
-        let svyk = if dvyk == 0.0 {
-            0.0
-        } else {
-            dvyk * (p.rvy5 * (p.rvy6 * kappa).atan()).sin() * p.lvyka // (4.E66)
-        };
-        let fy_prime = gyk * fy0; // (4.E74)
-        let fy = fy_prime + svyk; // (4.E58)
-
-        // Aligning torque (4.E31)-(4.E47), combined slip (4.E71)-(4.E78); PAC2002: γz = γ* λγz.
-        let gz = gamma * p.lgaz;
-        let sht = p.qhz1 + p.qhz2 * dfz + (p.qhz3 + p.qhz4 * dfz) * gz; // (4.E35)
-        let alpha_t = alpha + sht; // (4.E34)
-        let kya_p = guard(kya); // (4.E39)
-        let shf = shy + svy / kya_p; // (4.E38)
-        let alpha_r = alpha + shf; // (4.E37)
-        let bt = (p.qbz1 + p.qbz2 * dfz + p.qbz3 * dfz * dfz)
-            * (1.0 + p.qbz4 * gz + p.qbz5 * gz.abs())
-            * p.lky
-            / p.lmuy; // (4.E40), PAC2002 form
-        let ct = p.qcz1; // (4.E41)
-        let dt = fz
-            * (r0 / fz0p)
-            * (p.qdz1 + p.qdz2 * dfz)
-            * (1.0 + p.qdz3 * gz + p.qdz4 * gz * gz)
-            * p.ltr; // (4.E42)-(4.E43), PAC2002 form
-        let qez45 = p.qez4 + p.qez5 * gz;
-        let et_sign = if qez45 == 0.0 {
-            1.0
-        } else {
-            1.0 + qez45 * (bt * ct * alpha_t).atan() / FRAC_PI_2
-        };
-        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz) * et_sign).min(1.0); // (4.E44), Et ≤ 1
-        let br = p.qbz9 * p.lky / p.lmuy + p.qbz10 * by * cy; // (4.E45)
-        let dr =
-            fz * r0 * ((p.qdz6 + p.qdz7 * dfz) * p.lres + (p.qdz8 + p.qdz9 * dfz) * gz) * p.lmuy; // (4.E47), PAC2002 form; Cr = 1 (4.E46)
-        let k_ratio = kxk / kya_p * kappa;
-        let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
-        let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
-        let t = dt * mf_arg(bt, ct, et, alpha_teq).cos() * cos_a; // (4.E73)
-        let mzr = dr * cos_atan(br * alpha_req) * cos_a; // (4.E75), Cr = 1
-        let s = r0 * (p.ssz1 + p.ssz2 * fy / fz0p + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls; // (4.E76)
-        let mz = -t * fy_prime + mzr + s * fx; // (4.E71)-(4.E72)
 
         // Overturning couple (4.E69), no pressure term.
         let fz_n = fz / fz0;

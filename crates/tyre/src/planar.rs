@@ -1,0 +1,193 @@
+//! The combined-slip forces in the road plane and the aligning moment (`Fx`, `Fy`, `Mz`),
+//! Pacejka, *Tire and Vehicle Dynamics*, 3rd ed. (2012), §4.3.2, (4.E1)–(4.E67) and
+//! (4.E71)–(4.E78), PAC2002 form (the module docs of `steady` list what is not modelled).
+//! [`Pac2002::evaluate`] adds `Mx` and `My` to these; [`Pac2002::evaluate_planar`] stops here,
+//! for a vehicle model that needs no more.
+//!
+//! The arctangents, sines and cosines are those of the `libm` crate (the FreeBSD/musl
+//! implementations, within one unit in the last place like the platform's), about twice as
+//! fast here as the platform's: one evaluation takes 25 of them.
+
+use crate::error::Error;
+use crate::params::Pac2002;
+use crate::steady::{Clamped, SlipInput, guard, sgn};
+
+/// `cos(arctan x) = 1/√(1 + x²)`, exactly, without the two transcendental calls.
+fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
+/// The Magic Formula's inner argument `C arctan{B x − E (B x − arctan B x)}`.
+fn mf_arg(b: f64, c: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    c * libm::atan(bx - e * (bx - libm::atan(bx)))
+}
+
+/// Combined-slip `Fx`, `Fy`, `Mz` of the ground on the tyre at the contact centre, TYDEX W
+/// axes (crate docs, "Axes and signs"), SI: the first three fields of [`crate::Forces`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PlanarForces {
+    /// Longitudinal force `Fx` (4.E50), N.
+    pub fx_n: f64,
+    /// Lateral force `Fy` (4.E58), N.
+    pub fy_n: f64,
+    /// Self-aligning moment `Mz` (4.E71), N·m.
+    pub mz_n_m: f64,
+}
+
+/// The planar equations' results, with the intermediate values `Mx`, `My` and
+/// [`crate::Evaluation`] also read.
+pub(crate) struct Planar {
+    pub(crate) forces: PlanarForces,
+    /// Pure-slip `Fx0` (4.E9), N.
+    pub(crate) fx0: f64,
+    /// Pure-slip `Fy0` (4.E19), N.
+    pub(crate) fy0: f64,
+    /// `γ* = sin γ` (4.E4).
+    pub(crate) gamma: f64,
+}
+
+impl Pac2002 {
+    /// Combined-slip `Fx`, `Fy`, `Mz` as [`Self::evaluate`] gives them (the same equations,
+    /// the same clamping into the validity ranges, the same numbers), without the overturning
+    /// and rolling resistance moments and the pure-slip forces: about a third of the time.
+    /// A load `Fz ≤ 0` gives zero forces. Allocation-free.
+    ///
+    /// # Errors
+    ///
+    /// As [`Self::evaluate`]: a non-finite input, or a slip or inclination angle outside
+    /// (−π/2, π/2).
+    pub fn evaluate_planar(&self, input: &SlipInput) -> Result<(PlanarForces, Clamped), Error> {
+        input.check()?;
+        if input.fz_n <= 0.0 {
+            return Ok((PlanarForces::default(), Clamped::default()));
+        }
+        let (used, clamped) = self.clamped(input);
+        Ok((self.planar(&used).forces, clamped))
+    }
+
+    /// The equations at an input already checked and clamped, `Fz > 0`.
+    pub(crate) fn planar(&self, i: &SlipInput) -> Planar {
+        let p = &self.coefficients;
+        let fz = i.fz_n;
+        let kappa = i.slip_ratio;
+        let r0 = self.unloaded_radius_m;
+        let fz0 = self.nominal_load_n;
+        // (4.E1) scaled nominal load, (4.E2a) normalised load change.
+        let fz0p = p.lfzo * fz0;
+        let dfz = (fz - fz0p) / fz0p;
+        // (4.E3) α* = tan α (sgn Vcx = +1), (4.E4) γ* = sin γ, (4.E6) cos'α = Vcx/Vc = cos α.
+        let (sin_a, cos_a) = libm::sincos(i.slip_angle_rad);
+        let alpha = sin_a / cos_a;
+        let gamma = libm::sin(i.camber_rad);
+
+        // Longitudinal force, pure slip (4.E9)-(4.E18); PAC2002: γx = γ* λγx in (4.E13).
+        let gx = gamma * p.lgax;
+        let shx = (p.phx1 + p.phx2 * dfz) * p.lhx; // (4.E17)
+        let kx = kappa + shx; // (4.E10)
+        let cx = p.pcx1 * p.lcx; // (4.E11)
+        let mux = (p.pdx1 + p.pdx2 * dfz) * (1.0 - p.pdx3 * gx * gx) * p.lmux; // (4.E13)
+        let dx = mux * fz; // (4.E12)
+        let ex = ((p.pex1 + p.pex2 * dfz + p.pex3 * dfz * dfz) * (1.0 - p.pex4 * sgn(kx)) * p.lex)
+            .min(1.0); // (4.E14), Ex ≤ 1
+        let kxk = fz * (p.pkx1 + p.pkx2 * dfz) * (p.pkx3 * dfz).exp() * p.lkx; // (4.E15)
+        let bx = kxk / guard(cx * dx); // (4.E16)
+        let svx = fz * (p.pvx1 + p.pvx2 * dfz) * p.lvx * p.lmux; // (4.E18)
+        let fx0 = dx * libm::sin(mf_arg(bx, cx, ex, kx)) + svx; // (4.E9)
+
+        // Lateral force, pure slip (4.E19)-(4.E29); PAC2002: γy = γ* λγy.
+        let gy = gamma * p.lgay;
+        let kya = self.cornering_stiffness_at(fz, gy); // (4.E25), PAC2002 form
+        let shy = (p.phy1 + p.phy2 * dfz) * p.lhy + p.phy3 * gy; // (4.E27), PAC2002 form
+        let svy = fz * ((p.pvy1 + p.pvy2 * dfz) * p.lvy + (p.pvy3 + p.pvy4 * dfz) * gy) * p.lmuy; // (4.E28)-(4.E29), PAC2002 form
+        let ay = alpha + shy; // (4.E20)
+        let cy = p.pcy1 * p.lcy; // (4.E21)
+        let muy = (p.pdy1 + p.pdy2 * dfz) * (1.0 - p.pdy3 * gy * gy) * p.lmuy; // (4.E23)
+        let dy = muy * fz; // (4.E22)
+        let ey =
+            ((p.pey1 + p.pey2 * dfz) * (1.0 - (p.pey3 + p.pey4 * gy) * sgn(ay)) * p.ley).min(1.0); // (4.E24), PAC2002 form, Ey ≤ 1
+        let by = kya / guard(cy * dy); // (4.E26)
+        let fy0 = dy * libm::sin(mf_arg(by, cy, ey, ay)) + svy; // (4.E19)
+
+        // Longitudinal force, combined slip (4.E50)-(4.E57); PAC2002 has no rBx3 in (4.E54).
+        let bxa = p.rbx1 * cos_atan(p.rbx2 * kappa) * p.lxal; // (4.E54)
+        let cxa = p.rcx1; // (4.E55)
+        let exa = (p.rex1 + p.rex2 * dfz).min(1.0); // (4.E56), Exα ≤ 1
+        let shxa = p.rhx1; // (4.E57)
+        let alpha_s = alpha + shxa; // (4.E53)
+        let gxa = if bxa == 0.0 {
+            1.0 // (4.E51)-(4.E52) with Bxα = 0: cos 0 / cos 0
+        } else {
+            let gxa0 = libm::cos(mf_arg(bxa, cxa, exa, shxa)); // (4.E52)
+            libm::cos(mf_arg(bxa, cxa, exa, alpha_s)) / gxa0 // (4.E51)
+        };
+        let fx = gxa * fx0; // (4.E50)
+
+        // Lateral force, combined slip (4.E58)-(4.E67); PAC2002 has no rBy4 in (4.E62).
+        let byk = p.rby1 * cos_atan(p.rby2 * (alpha - p.rby3)) * p.lyka; // (4.E62)
+        let cyk = p.rcy1; // (4.E63)
+        let eyk = (p.rey1 + p.rey2 * dfz).min(1.0); // (4.E64), Eyκ ≤ 1
+        let shyk = p.rhy1 + p.rhy2 * dfz; // (4.E65)
+        let kappa_s = kappa + shyk; // (4.E61)
+        let gyk = if byk == 0.0 {
+            1.0 // (4.E59)-(4.E60) with Byκ = 0: cos 0 / cos 0
+        } else {
+            let gyk0 = libm::cos(mf_arg(byk, cyk, eyk, shyk)); // (4.E60)
+            libm::cos(mf_arg(byk, cyk, eyk, kappa_s)) / gyk0 // (4.E59)
+        };
+        let dvyk = muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * cos_atan(p.rvy4 * alpha); // (4.E67)
+        let svyk = if dvyk == 0.0 {
+            0.0
+        } else {
+            dvyk * libm::sin(p.rvy5 * libm::atan(p.rvy6 * kappa)) * p.lvyka // (4.E66)
+        };
+        let fy_prime = gyk * fy0; // (4.E74)
+        let fy = fy_prime + svyk; // (4.E58)
+
+        // Aligning torque (4.E31)-(4.E47), combined slip (4.E71)-(4.E78); PAC2002: γz = γ* λγz.
+        let gz = gamma * p.lgaz;
+        let sht = p.qhz1 + p.qhz2 * dfz + (p.qhz3 + p.qhz4 * dfz) * gz; // (4.E35)
+        let alpha_t = alpha + sht; // (4.E34)
+        let kya_p = guard(kya); // (4.E39)
+        let shf = shy + svy / kya_p; // (4.E38)
+        let alpha_r = alpha + shf; // (4.E37)
+        let bt = (p.qbz1 + p.qbz2 * dfz + p.qbz3 * dfz * dfz)
+            * (1.0 + p.qbz4 * gz + p.qbz5 * gz.abs())
+            * p.lky
+            / p.lmuy; // (4.E40), PAC2002 form
+        let ct = p.qcz1; // (4.E41)
+        let dt = fz
+            * (r0 / fz0p)
+            * (p.qdz1 + p.qdz2 * dfz)
+            * (1.0 + p.qdz3 * gz + p.qdz4 * gz * gz)
+            * p.ltr; // (4.E42)-(4.E43), PAC2002 form
+        let qez45 = p.qez4 + p.qez5 * gz;
+        let et_sign = if qez45 == 0.0 {
+            1.0
+        } else {
+            1.0 + qez45 * libm::atan(bt * ct * alpha_t) / std::f64::consts::FRAC_PI_2
+        };
+        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz) * et_sign).min(1.0); // (4.E44), Et ≤ 1
+        let br = p.qbz9 * p.lky / p.lmuy + p.qbz10 * by * cy; // (4.E45)
+        let dr =
+            fz * r0 * ((p.qdz6 + p.qdz7 * dfz) * p.lres + (p.qdz8 + p.qdz9 * dfz) * gz) * p.lmuy; // (4.E47), PAC2002 form; Cr = 1 (4.E46)
+        let k_ratio = kxk / kya_p * kappa;
+        let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
+        let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
+        let t = dt * libm::cos(mf_arg(bt, ct, et, alpha_teq)) * cos_a; // (4.E73)
+        let mzr = dr * cos_atan(br * alpha_req) * cos_a; // (4.E75), Cr = 1
+        let s = r0 * (p.ssz1 + p.ssz2 * fy / fz0p + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls; // (4.E76)
+        let mz = -t * fy_prime + mzr + s * fx; // (4.E71)-(4.E72)
+
+        Planar {
+            forces: PlanarForces {
+                fx_n: fx,
+                fy_n: fy,
+                mz_n_m: mz,
+            },
+            fx0,
+            fy0,
+            gamma,
+        }
+    }
+}
