@@ -3,15 +3,6 @@
 //! (4.E71)–(4.E78), PAC2002 form (the module docs of `steady` list what is not modelled).
 //! [`Pac2002::evaluate`] adds `Mx` and `My` to these; [`Pac2002::evaluate_planar`] stops here,
 //! for a vehicle model that needs no more.
-//!
-//! One evaluation takes 25 arctangents, sines and cosines, most of them in eight independent
-//! Magic Formulas `D sin|cos(C arctan{B x − E (B x − arctan B x)})`: (4.E9), (4.E19), the
-//! numerators and denominators of (4.E51), (4.E59), (4.E73), and (4.E66) with `E = 0`. They
-//! are evaluated side by side, four to a `wide::f64x4` (the Cephes/VCL polynomials, within
-//! a few units in the last place of the exact value), in three rounds: the inner arctangents
-//! (with that of (4.E44)), the outer arctangents, the sines and cosines.
-
-use wide::{f64x2, f64x4};
 
 use crate::error::Error;
 use crate::params::Pac2002;
@@ -22,37 +13,10 @@ fn cos_atan(x: f64) -> f64 {
     1.0 / (1.0 + x * x).sqrt()
 }
 
-/// The Magic Formula's inner argument `C arctan{B x − E (B x − arctan B x)}` of eight
-/// formulas at once, from `B x` and `arctan B x`.
-#[inline]
-fn mf_args(bx: [f64; 8], atan_bx: [f64; 8], c: [f64; 8], e: [f64; 8]) -> [f64; 8] {
-    let y = std::array::from_fn(|k| bx[k] - e[k] * (bx[k] - atan_bx[k]));
-    let (lo, hi) = atan8(y);
-    std::array::from_fn(|k| c[k] * if k < 4 { lo[k] } else { hi[k - 4] })
-}
-
-/// Four values from the start of `v` (at least four long).
-#[inline]
-fn x4(v: &[f64]) -> f64x4 {
-    f64x4::new([v[0], v[1], v[2], v[3]])
-}
-
-/// `arctan` of eight values, as two halves of four.
-#[inline]
-fn atan8(v: [f64; 8]) -> ([f64; 4], [f64; 4]) {
-    (x4(&v[..4]).atan().to_array(), x4(&v[4..]).atan().to_array())
-}
-
-/// `(sin, cos)` of eight values, as two halves of four each.
-#[inline]
-fn sin_cos8(v: [f64; 8]) -> ([f64; 8], [f64; 8]) {
-    let (s0, c0) = x4(&v[..4]).sin_cos();
-    let (s1, c1) = x4(&v[4..]).sin_cos();
-    let (s0, c0, s1, c1) = (s0.to_array(), c0.to_array(), s1.to_array(), c1.to_array());
-    (
-        [s0[0], s0[1], s0[2], s0[3], s1[0], s1[1], s1[2], s1[3]],
-        [c0[0], c0[1], c0[2], c0[3], c1[0], c1[1], c1[2], c1[3]],
-    )
+/// The Magic Formula's inner argument `C arctan{B x − E (B x − arctan B x)}`.
+fn mf_arg(b: f64, c: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    c * (bx - e * (bx - bx.atan())).atan()
 }
 
 /// Combined-slip `Fx`, `Fy`, `Mz` of the ground on the tyre at the contact centre, TYDEX W
@@ -110,9 +74,9 @@ impl Pac2002 {
         let fz0p = p.lfzo * fz0;
         let dfz = (fz - fz0p) / fz0p;
         // (4.E3) α* = tan α (sgn Vcx = +1), (4.E4) γ* = sin γ, (4.E6) cos'α = Vcx/Vc = cos α.
-        let (sin_ag, cos_ag) = f64x2::new([i.slip_angle_rad, i.camber_rad]).sin_cos();
-        let ([sin_a, gamma], [cos_a, _]) = (sin_ag.to_array(), cos_ag.to_array());
+        let (sin_a, cos_a) = i.slip_angle_rad.sin_cos();
         let alpha = sin_a / cos_a;
+        let gamma = i.camber_rad.sin();
 
         // Longitudinal force, pure slip (4.E9)-(4.E18); PAC2002: γx = γ* λγx in (4.E13).
         let gx = gamma * p.lgax;
@@ -126,6 +90,7 @@ impl Pac2002 {
         let kxk = fz * (p.pkx1 + p.pkx2 * dfz) * (p.pkx3 * dfz).exp() * p.lkx; // (4.E15)
         let bx = kxk / guard(cx * dx); // (4.E16)
         let svx = fz * (p.pvx1 + p.pvx2 * dfz) * p.lvx * p.lmux; // (4.E18)
+        let fx0 = dx * mf_arg(bx, cx, ex, kx).sin() + svx; // (4.E9)
 
         // Lateral force, pure slip (4.E19)-(4.E29); PAC2002: γy = γ* λγy.
         let gy = gamma * p.lgay;
@@ -139,6 +104,7 @@ impl Pac2002 {
         let ey =
             ((p.pey1 + p.pey2 * dfz) * (1.0 - (p.pey3 + p.pey4 * gy) * sgn(ay)) * p.ley).min(1.0); // (4.E24), PAC2002 form, Ey ≤ 1
         let by = kya / guard(cy * dy); // (4.E26)
+        let fy0 = dy * mf_arg(by, cy, ey, ay).sin() + svy; // (4.E19)
 
         // Longitudinal force, combined slip (4.E50)-(4.E57); PAC2002 has no rBx3 in (4.E54).
         let bxa = p.rbx1 * cos_atan(p.rbx2 * kappa) * p.lxal; // (4.E54)
@@ -146,6 +112,13 @@ impl Pac2002 {
         let exa = (p.rex1 + p.rex2 * dfz).min(1.0); // (4.E56), Exα ≤ 1
         let shxa = p.rhx1; // (4.E57)
         let alpha_s = alpha + shxa; // (4.E53)
+        let gxa = if bxa == 0.0 {
+            1.0 // (4.E51)-(4.E52) with Bxα = 0: cos 0 / cos 0
+        } else {
+            let gxa0 = mf_arg(bxa, cxa, exa, shxa).cos(); // (4.E52)
+            mf_arg(bxa, cxa, exa, alpha_s).cos() / gxa0 // (4.E51)
+        };
+        let fx = gxa * fx0; // (4.E50)
 
         // Lateral force, combined slip (4.E58)-(4.E67); PAC2002 has no rBy4 in (4.E62).
         let byk = p.rby1 * cos_atan(p.rby2 * (alpha - p.rby3)) * p.lyka; // (4.E62)
@@ -153,7 +126,20 @@ impl Pac2002 {
         let eyk = (p.rey1 + p.rey2 * dfz).min(1.0); // (4.E64), Eyκ ≤ 1
         let shyk = p.rhy1 + p.rhy2 * dfz; // (4.E65)
         let kappa_s = kappa + shyk; // (4.E61)
+        let gyk = if byk == 0.0 {
+            1.0 // (4.E59)-(4.E60) with Byκ = 0: cos 0 / cos 0
+        } else {
+            let gyk0 = mf_arg(byk, cyk, eyk, shyk).cos(); // (4.E60)
+            mf_arg(byk, cyk, eyk, kappa_s).cos() / gyk0 // (4.E59)
+        };
         let dvyk = muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * cos_atan(p.rvy4 * alpha); // (4.E67)
+        let svyk = if dvyk == 0.0 {
+            0.0
+        } else {
+            dvyk * (p.rvy5 * (p.rvy6 * kappa).atan()).sin() * p.lvyka // (4.E66)
+        };
+        let fy_prime = gyk * fy0; // (4.E74)
+        let fy = fy_prime + svyk; // (4.E58)
 
         // Aligning torque (4.E31)-(4.E47), combined slip (4.E71)-(4.E78); PAC2002: γz = γ* λγz.
         let gz = gamma * p.lgaz;
@@ -173,62 +159,19 @@ impl Pac2002 {
             * (1.0 + p.qdz3 * gz + p.qdz4 * gz * gz)
             * p.ltr; // (4.E42)-(4.E43), PAC2002 form
         let qez45 = p.qez4 + p.qez5 * gz;
+        let et_sign = if qez45 == 0.0 {
+            1.0
+        } else {
+            1.0 + qez45 * (bt * ct * alpha_t).atan() / std::f64::consts::FRAC_PI_2
+        };
+        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz) * et_sign).min(1.0); // (4.E44), Et ≤ 1
         let br = p.qbz9 * p.lky / p.lmuy + p.qbz10 * by * cy; // (4.E45)
         let dr =
             fz * r0 * ((p.qdz6 + p.qdz7 * dfz) * p.lres + (p.qdz8 + p.qdz9 * dfz) * gz) * p.lmuy; // (4.E47), PAC2002 form; Cr = 1 (4.E46)
         let k_ratio = kxk / kya_p * kappa;
         let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
         let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
-
-        // The eight Magic Formulas (module docs): B x, then arctan B x with that of (4.E44).
-        let bxs = [
-            bx * kx,
-            by * ay,
-            bxa * alpha_s,
-            bxa * shxa,
-            byk * kappa_s,
-            byk * shyk,
-            bt * alpha_teq,
-            p.rvy6 * kappa,
-        ];
-        let (lo, hi) = atan8(bxs);
-        let atan_bxs = [lo[0], lo[1], lo[2], lo[3], hi[0], hi[1], hi[2], hi[3]];
-        let atan_t = f64x2::new([bt * ct * alpha_t, 0.0]).atan().to_array()[0];
-        let et_sign = if qez45 == 0.0 {
-            1.0
-        } else {
-            1.0 + qez45 * atan_t / std::f64::consts::FRAC_PI_2
-        };
-        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz) * et_sign).min(1.0); // (4.E44), Et ≤ 1
-        let args = mf_args(
-            bxs,
-            atan_bxs,
-            [cx, cy, cxa, cxa, cyk, cyk, ct, p.rvy5],
-            [ex, ey, exa, exa, eyk, eyk, et, 0.0],
-        );
-        let (sin, cos) = sin_cos8(args);
-
-        let fx0 = dx * sin[0] + svx; // (4.E9)
-        let fy0 = dy * sin[1] + svy; // (4.E19)
-        let gxa = if bxa == 0.0 {
-            1.0 // (4.E51)-(4.E52) with Bxα = 0: cos 0 / cos 0
-        } else {
-            cos[2] / cos[3] // (4.E51), the denominator (4.E52)
-        };
-        let fx = gxa * fx0; // (4.E50)
-        let gyk = if byk == 0.0 {
-            1.0 // (4.E59)-(4.E60) with Byκ = 0: cos 0 / cos 0
-        } else {
-            cos[4] / cos[5] // (4.E59), the denominator (4.E60)
-        };
-        let svyk = if dvyk == 0.0 {
-            0.0
-        } else {
-            dvyk * sin[7] * p.lvyka // (4.E66)
-        };
-        let fy_prime = gyk * fy0; // (4.E74)
-        let fy = fy_prime + svyk; // (4.E58)
-        let t = dt * cos[6] * cos_a; // (4.E73)
+        let t = dt * mf_arg(bt, ct, et, alpha_teq).cos() * cos_a; // (4.E73)
         let mzr = dr * cos_atan(br * alpha_req) * cos_a; // (4.E75), Cr = 1
         let s = r0 * (p.ssz1 + p.ssz2 * fy / fz0p + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls; // (4.E76)
         let mz = -t * fy_prime + mzr + s * fx; // (4.E71)-(4.E72)

@@ -240,11 +240,12 @@ impl Pac2002 {
     fn forces(&self, i: &SlipInput) -> (Forces, f64, f64) {
         let p = &self.coefficients;
         let Planar {
-            forces: PlanarForces {
-                fx_n: fx,
-                fy_n: fy,
-                mz_n_m: mz,
-            },
+            forces:
+                PlanarForces {
+                    fx_n: fx,
+                    fy_n: fy,
+                    mz_n_m: mz,
+                },
             fx0,
             fy0,
             gamma,

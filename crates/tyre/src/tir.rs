@@ -122,6 +122,18 @@ fn number(s: &str) -> Option<f64> {
         .filter(|v| v.is_finite())
 }
 
+/// `s.trim()` (Unicode white space off both ends), without decoding characters when both
+/// ends are ASCII after the ASCII white space is off: the bytes `trim_ascii` removes are
+/// white space to `trim` too, and the only other ASCII white space is the vertical tab.
+fn trim(s: &str) -> &str {
+    let t = s.trim_ascii();
+    match (t.as_bytes().first(), t.as_bytes().last()) {
+        (Some(&a), Some(&b)) if a.is_ascii() && b.is_ascii() && a != 0x0b && b != 0x0b => t,
+        (None, _) => t,
+        _ => t.trim(),
+    }
+}
+
 fn upper(s: &str) -> Cow<'_, str> {
     if s.bytes().any(|b| b.is_ascii_lowercase()) {
         Cow::Owned(s.to_ascii_uppercase())
@@ -137,7 +149,7 @@ pub(crate) fn lex(text: &str) -> Result<Lexed<'_>, Error> {
     for (i, full) in text.lines().enumerate() {
         let line = i + 1;
         let (code, open_quote) = strip_comment(full);
-        let code = code.trim();
+        let code = trim(code);
         if code.is_empty() {
             continue;
         }
@@ -148,7 +160,7 @@ pub(crate) fn lex(text: &str) -> Result<Lexed<'_>, Error> {
                     text: code.to_owned(),
                 });
             };
-            let name = rest[..end].trim();
+            let name = trim(&rest[..end]);
             let Some(&known) = KNOWN_SECTIONS.iter().find(|k| k.eq_ignore_ascii_case(name)) else {
                 return Err(Error::UnknownSection {
                     line,
@@ -178,7 +190,7 @@ pub(crate) fn lex(text: &str) -> Result<Lexed<'_>, Error> {
                 text: code.to_owned(),
             });
         };
-        let key = key.trim();
+        let key = trim(key);
         if key.is_empty() {
             return Err(Error::MissingKey { line });
         }
@@ -189,7 +201,7 @@ pub(crate) fn lex(text: &str) -> Result<Lexed<'_>, Error> {
                 key: key.into_owned(),
             });
         };
-        let raw = value.trim();
+        let raw = trim(value);
         let value = parse_value(raw, &key, line, open_quote)?;
         out.entries.push(Entry {
             section,
@@ -211,7 +223,7 @@ fn parse_value<'a>(raw: &'a str, key: &str, line: usize, open: bool) -> Result<V
     }
     if let Some(rest) = raw.strip_prefix('\'') {
         return match rest.find('\'') {
-            Some(end) if !open => Ok(Value::Text(rest[..end].trim())),
+            Some(end) if !open => Ok(Value::Text(trim(&rest[..end]))),
             _ => Err(Error::UnterminatedString {
                 line,
                 key: key.to_owned(),
@@ -238,7 +250,7 @@ fn table_line(
         .last_mut()
         .expect("a table section pushes its table at its header");
     if let Some(rest) = code.strip_prefix('{') {
-        let columns = rest.strip_suffix('}').unwrap_or(rest).trim();
+        let columns = trim(rest.strip_suffix('}').unwrap_or(rest));
         table.columns = Some(columns.to_owned());
         return Ok(());
     }
