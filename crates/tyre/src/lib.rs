@@ -8,7 +8,8 @@
 //!   that a caller can report both.
 //! - [`Pac2002::evaluate`] gives the combined-slip [`Forces`] (`Fx`, `Fy`, `Mz`, `Mx`, `My`)
 //!   at a [`SlipInput`], after clamping it into the file's validity ranges ([`Clamped`] says
-//!   which inputs were); allocation-free.
+//!   which inputs were); allocation-free. [`Pac2002::evaluate_planar`] gives only `Fx`, `Fy`,
+//!   `Mz` ([`PlanarForces`]), the same numbers.
 //! - [`Pac2002::cornering_stiffness`], [`Pac2002::camber_stiffness`],
 //!   [`Pac2002::longitudinal_slip_stiffness`], [`Pac2002::friction_coefficients`] and the
 //!   relaxation lengths give the linear-range quantities a vehicle model needs at a static

@@ -45,8 +45,10 @@ pub(crate) struct Planar {
 
 impl Pac2002 {
     /// Combined-slip `Fx`, `Fy`, `Mz` as [`Self::evaluate`] gives them (the same equations,
-    /// the same clamping into the validity ranges, the same numbers), without the overturning
-    /// and rolling resistance moments and the pure-slip forces: about a third of the time.
+    /// the same clamping into the validity ranges, the same numbers, bit for bit), without the
+    /// overturning and rolling resistance moments (4.E69)–(4.E70). Nearly all of the time of
+    /// an evaluation is the arctangents, sines and cosines of the eight Magic Formulas of
+    /// `Fx`, `Fy`, `Mz`, so this saves only the few per cent that `Mx` and `My` cost.
     /// A load `Fz ≤ 0` gives zero forces. Allocation-free.
     ///
     /// # Errors
@@ -186,5 +188,54 @@ impl Pac2002 {
             fy0,
             gamma,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{SlipInput, parse_tir};
+
+    /// A tyre with only the coefficients the curves need: no shifts, no curvature, no
+    /// combined-slip weights, no trail or residual torque.
+    const BARE: &str = "[MODEL]\nPROPERTY_FILE_FORMAT = 'PAC2002'\nLONGVL = 16.7\n\
+        [DIMENSION]\nUNLOADED_RADIUS = 0.3\n[VERTICAL]\nFNOMIN = 4000\n\
+        [LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.1\nPKX1 = 20\n\
+        [LATERAL_COEFFICIENTS]\nPCY1 = 1.3\nPDY1 = 0.9\nPKY1 = -15\nPKY2 = 2\n";
+
+    #[test]
+    fn bare_tyre_is_the_plain_magic_formula_and_matches_evaluate() {
+        let tyre = parse_tir(BARE).unwrap().tyre;
+        let (fz, kappa, alpha) = (4000.0_f64, 0.05_f64, 0.03_f64);
+        // At Fz = Fz0 (dfz = 0), E = 0, no shifts: F = D sin(C arctan(B x)), B = K/(C D),
+        // Gxα = Gyκ = 1 (4.E51, 4.E59 with rBx1 = rBy1 = 0); Mz = 0 (no trail, no residual
+        // torque, no Fx arm).
+        let (dx, kx) = (1.1 * fz, 20.0 * fz);
+        let fx = dx * (1.6 * (kx / (1.6 * dx) * kappa).atan()).sin();
+        let (dy, ky) = (0.9 * fz, -15.0 * 4000.0 * (2.0 * 0.5_f64.atan()).sin());
+        let fy = dy * (1.3 * (ky / (1.3 * dy) * alpha.tan()).atan()).sin();
+        let input = SlipInput {
+            fz_n: fz,
+            slip_ratio: kappa,
+            slip_angle_rad: alpha,
+            camber_rad: 0.0,
+            speed_m_per_s: 16.7,
+        };
+        let (p, clamped) = tyre.evaluate_planar(&input).unwrap();
+        assert!(!clamped.any());
+        assert!((p.fx_n - fx).abs() < 1e-9 * fx.abs(), "{} {fx}", p.fx_n);
+        assert!((p.fy_n - fy).abs() < 1e-9 * fy.abs(), "{} {fy}", p.fy_n);
+        assert!(p.mz_n_m.abs() < 1e-9, "{}", p.mz_n_m);
+        let full = tyre.evaluate(&input).unwrap().forces;
+        assert_eq!(
+            (p.fx_n, p.fy_n, p.mz_n_m),
+            (full.fx_n, full.fy_n, full.mz_n_m)
+        );
+        let (off, _) = tyre
+            .evaluate_planar(&SlipInput {
+                fz_n: -1.0,
+                ..input
+            })
+            .unwrap();
+        assert_eq!(off, super::PlanarForces::default());
     }
 }
