@@ -8,7 +8,8 @@
 //!   that a caller can report both.
 //! - [`Pac2002::evaluate`] gives the combined-slip [`Forces`] (`Fx`, `Fy`, `Mz`, `Mx`, `My`)
 //!   at a [`SlipInput`], after clamping it into the file's validity ranges ([`Clamped`] says
-//!   which inputs were); allocation-free.
+//!   which inputs were); allocation-free. [`Pac2002::evaluate_planar`] gives only `Fx`, `Fy`,
+//!   `Mz` ([`PlanarForces`]), the same numbers.
 //! - [`Pac2002::cornering_stiffness`], [`Pac2002::camber_stiffness`],
 //!   [`Pac2002::longitudinal_slip_stiffness`], [`Pac2002::friction_coefficients`] and the
 //!   relaxation lengths give the linear-range quantities a vehicle model needs at a static
@@ -103,6 +104,7 @@
 mod coefficients;
 mod error;
 mod params;
+mod planar;
 mod relaxation;
 mod steady;
 mod stiffness;
@@ -114,6 +116,7 @@ pub use error::Error;
 pub use params::{
     FileVersion, Limits, Pac2002, SUPPORTED_VERSIONS, TirFile, TyreSide, UnusedEntry, parse_tir,
 };
+pub use planar::PlanarForces;
 pub use relaxation::RelaxedSlip;
 pub use steady::{Clamped, Evaluation, Forces, SlipInput};
 pub use tir::TirTable;
