@@ -1,6 +1,7 @@
 //! The crate's error type: a refused vehicle file, or a stage of the chain that failed.
 
 use crate::VehicleError;
+use crate::file_error::Num;
 
 /// Everything that can go wrong between a vehicle file's text and its objectives.
 ///
@@ -56,8 +57,18 @@ pub enum Error {
         /// The vehicle's stiffness names, comma-separated.
         known: String,
     },
+    /// A value computed by a stage of the chain is not finite.
+    #[error("{quantity} is {} in the {stage}: a finite number was expected", Num(*value))]
+    NotFinite {
+        /// The stage, e.g. `front kinematics at design`.
+        stage: String,
+        /// The quantity, e.g. `damper length`.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// An objective of the chain is not finite.
-    #[error("objective f{index} is not finite ({value:.6e}) for {what}")]
+    #[error("objective f{index} is not finite ({}) for {what}", Num(*value))]
     DegenerateObjective {
         /// 1-based objective number.
         index: usize,

@@ -1,5 +1,31 @@
 //! Why a vehicle file was refused.
 
+/// A number as a message shows it: its shortest decimal form between 1e-4 and 1e6 in
+/// magnitude (and 0), `{:.6e}` beyond (never 300 digits), and words for what is not finite
+/// ("not a number", "infinity", "-infinity"), so that "NaN" never appears as a value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Num(pub(crate) f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v.is_nan() {
+            f.write_str("not a number")
+        } else if v.is_infinite() {
+            f.write_str(if v > 0.0 { "infinity" } else { "-infinity" })
+        } else if v == 0.0 || (1e-4..1e6).contains(&v.abs()) {
+            write!(f, "{}", v + 0.0)
+        } else {
+            write!(f, "{v:.6e}")
+        }
+    }
+}
+
+/// The three coordinates of a point or direction, each as [`Num`] shows it.
+fn triple(v: &[f64; 3]) -> String {
+    format!("[{}, {}, {}]", Num(v[0]), Num(v[1]), Num(v[2]))
+}
+
 /// Everything that can be wrong with a vehicle file.
 ///
 /// Every variant names the field by its path in the file (`front.bushings[2].rubber.outer_radius_m`),
@@ -55,7 +81,7 @@ pub enum VehicleError {
     },
 
     /// A number that is NaN or infinite (TOML allows `nan` and `inf`).
-    #[error("`{path}` = {value} is not allowed: it must be a finite number")]
+    #[error("`{path}` = {} is not allowed: it must be a finite number", Num(*value))]
     NotFinite {
         /// Path of the number.
         path: String,
@@ -64,7 +90,7 @@ pub enum VehicleError {
     },
 
     /// A number outside its allowed range (zero or negative lengths, masses, stiffnesses…).
-    #[error("`{path}` = {value} is not allowed: it must be {allowed}")]
+    #[error("`{path}` = {} is not allowed: it must be {allowed}", Num(*value))]
     OutOfRange {
         /// Path of the number.
         path: String,
@@ -76,7 +102,9 @@ pub enum VehicleError {
 
     /// A number that must exceed another one does not (r2 <= r1, `sweep_max_hz <= sweep_min_hz`).
     #[error(
-        "`{path}` = {value} is not allowed: it must be greater than `{other_path}` = {other_value}"
+        "`{path}` = {} is not allowed: it must be greater than `{other_path}` = {}",
+        Num(*value),
+        Num(*other_value)
     )]
     NotGreater {
         /// Path of the number that must be larger.
@@ -91,8 +119,8 @@ pub enum VehicleError {
 
     /// Two points of one body or joint closer than the allowed minimum.
     #[error(
-        "`{path}` = [{}, {}, {}] is not allowed: it is {distance_m:.3e} m from `{other_path}`, points of one body or joint must be at least {min_distance_m} m apart",
-        point[0], point[1], point[2]
+        "`{path}` = {} is not allowed: it is {distance_m:.3e} m from `{other_path}`, points of one body or joint must be at least {min_distance_m} m apart",
+        triple(point)
     )]
     CoincidentPoints {
         /// Path of the second point.
@@ -108,7 +136,7 @@ pub enum VehicleError {
     },
 
     /// A direction (bush axis, spin axis) that is zero.
-    #[error("`{path}` = [{}, {}, {}] is not allowed: a direction must be non-zero", value[0], value[1], value[2])]
+    #[error("`{path}` = {} is not allowed: a direction must be non-zero", triple(value))]
     ZeroVector {
         /// Path of the direction.
         path: String,
@@ -141,6 +169,19 @@ pub enum VehicleError {
         first_path: String,
     },
 
+    /// Two bushings at one point of one axle (`at` repeated): one point takes one bushing.
+    #[error(
+        "`{path}` = {value:?} is not allowed: `{first_path}` already puts a bushing there; one point takes one bushing (give the two as one bushing with their summed stiffness)"
+    )]
+    DuplicateLocation {
+        /// Path of the second bushing's `at`.
+        path: String,
+        /// The point named twice.
+        value: String,
+        /// Path of the first bushing's `at` at that point.
+        first_path: String,
+    },
+
     /// A bushing with both or neither of `rubber` and `stiffness`.
     #[error("`{path}` has {found}: a bushing must have exactly one of `rubber` or `stiffness`")]
     BushingStiffnessSource {
@@ -152,7 +193,9 @@ pub enum VehicleError {
 
     /// The wheelbase given differs from a + b.
     #[error(
-        "`{path}` = {value} is not allowed: it must equal cg_to_front_axle_m + cg_to_rear_axle_m = {a_plus_b_m} within {tolerance_m} m"
+        "`{path}` = {} is not allowed: it must equal cg_to_front_axle_m + cg_to_rear_axle_m = {} within {tolerance_m} m",
+        Num(*value),
+        Num(*a_plus_b_m)
     )]
     WheelbaseMismatch {
         /// Path of the wheelbase.
@@ -205,6 +248,7 @@ impl VehicleError {
             | Self::ZeroVector { path, .. }
             | Self::UnknownReference { path, .. }
             | Self::DuplicateName { path, .. }
+            | Self::DuplicateLocation { path, .. }
             | Self::BushingStiffnessSource { path, .. }
             | Self::WheelbaseMismatch { path, .. }
             | Self::Inconsistent { path, .. }
@@ -221,6 +265,25 @@ mod tests {
     fn error_is_send_sync_static() {
         fn check<T: Send + Sync + 'static + std::error::Error>() {}
         check::<VehicleError>();
+    }
+
+    #[test]
+    fn numbers_in_messages_are_short_and_never_nan() {
+        assert_eq!(Num(1.5).to_string(), "1.5");
+        assert_eq!(Num(-0.0).to_string(), "0");
+        assert_eq!(Num(1e300).to_string(), "1.000000e300");
+        assert_eq!(Num(-2.5e-7).to_string(), "-2.500000e-7");
+        assert_eq!(Num(f64::NAN).to_string(), "not a number");
+        assert_eq!(Num(f64::NEG_INFINITY).to_string(), "-infinity");
+        assert_eq!(Num(1e6).to_string(), "1.000000e6");
+        let e = VehicleError::NotFinite {
+            path: "body.sprung_mass_kg".into(),
+            value: f64::NAN,
+        };
+        assert_eq!(
+            e.to_string(),
+            "`body.sprung_mass_kg` = not a number is not allowed: it must be a finite number"
+        );
     }
 
     #[test]

@@ -66,11 +66,13 @@
 //! - ISO 8855:2011, road vehicles, vehicle dynamics vocabulary (axes).
 
 mod chain;
+mod check;
 mod compliance_kc;
 mod error;
 mod file_error;
 mod kc;
 mod kinematics;
+pub mod limits;
 pub mod params;
 mod parse;
 mod points;
@@ -79,6 +81,7 @@ mod schema;
 pub mod suspension;
 mod validate;
 
+pub use check::{CheckReport, check};
 pub use chain::{Chain, Evaluation, N_OBJECTIVES, evaluate};
 pub use compliance_kc::{ComplianceKc, chain_of, resolve_vehicle, vehicle_chain};
 pub use error::Error;

@@ -248,12 +248,23 @@ impl Vehicle {
                     });
                 }
             };
-            for value in stiffness.as_array() {
-                if !(value.is_finite() && value > 0.0) {
+            for (i, value) in stiffness.as_array().into_iter().enumerate() {
+                let limit = if i < 3 {
+                    crate::limits::BUSH_TRANSLATIONAL_N_PER_M
+                } else {
+                    crate::limits::BUSH_ROTATIONAL_N_M_PER_RAD
+                };
+                if !(value.is_finite() && value >= limit.min && value <= limit.max) {
                     return Err(VehicleError::OutOfRange {
                         path: source_path,
                         value,
-                        allowed: "a bush whose derived stiffness is finite and positive".into(),
+                        allowed: format!(
+                            "a bush whose derived stiffness [{i}] (x, y, z, rx, ry, rz) is from {} to {} {} ({})",
+                            crate::file_error::Num(limit.min),
+                            crate::file_error::Num(limit.max),
+                            limit.unit,
+                            limit.reason
+                        ),
                     });
                 }
             }

@@ -7,9 +7,17 @@ use kandc_bushing::rubber::MIN_RELATIVE_WALL;
 use kandc_bushing::{LocalStiffness, RubberBush};
 use nalgebra::{Point3, Vector3};
 
+use crate::limits::{
+    self, BAR_RATE_N_PER_M, BUSH_LENGTH_M, BUSH_RADIUS_M, BUSH_ROTATIONAL_N_M_PER_RAD,
+    BUSH_TRANSLATIONAL_N_PER_M, CG_HEIGHT_M, CG_TO_AXLE_M, COORDINATE_M, DAMPER_N_S_PER_M,
+    ROLL_INERTIA_KG_M2, ROLL_YAW_PRODUCT_KG_M2, SHEAR_MODULUS_PA, SPEED_KMH, SPRING_PRELOAD_N,
+    SPRING_RATE_N_PER_M, SPRUNG_MASS_KG, STEERING_RATIO, SWEEP_HZ, TRACK_M, UNSPRUNG_MASS_KG,
+    WHEELBASE_M, YAW_INERTIA_KG_M2,
+};
 use crate::points::{
     FRONT_ARB_MEMBERS, FRONT_GROUPS, chassis_keys, front_points, member_points, rear_point_names,
 };
+use crate::file_error::Num;
 use crate::{AntiRollBar, Axle, BushingSpec, SCHEMA_VERSION, Vehicle, VehicleError};
 
 /// Points of one body or joint closer than this are refused as coincident. Unit: m.
@@ -67,8 +75,9 @@ fn greater(path: &str, value: f64, other_path: &str, other_value: f64) -> Result
     }
 }
 
+/// A point: every coordinate within [`COORDINATE_M`].
 fn point(path: &str, p: &Point3<f64>) -> Result {
-    (0..3).try_for_each(|i| finite(&format!("{path}[{i}]"), p[i]))
+    (0..3).try_for_each(|i| COORDINATE_M.check(&format!("{path}[{i}]"), p[i]))
 }
 
 fn direction(path: &str, v: &Vector3<f64>) -> Result {
@@ -162,10 +171,10 @@ impl Vehicle {
             ));
         }
         self.check_body()?;
-        positive("steering.ratio", self.steering.ratio)?;
-        positive("test.speed_kmh", self.test.speed_kmh)?;
-        positive("test.sweep_min_hz", self.test.sweep_min_hz)?;
-        positive("test.sweep_max_hz", self.test.sweep_max_hz)?;
+        STEERING_RATIO.check("steering.ratio", self.steering.ratio)?;
+        SPEED_KMH.check("test.speed_kmh", self.test.speed_kmh)?;
+        SWEEP_HZ.check("test.sweep_min_hz", self.test.sweep_min_hz)?;
+        SWEEP_HZ.check("test.sweep_max_hz", self.test.sweep_max_hz)?;
         greater(
             "test.sweep_max_hz",
             self.test.sweep_max_hz,
@@ -180,16 +189,21 @@ impl Vehicle {
 
     fn check_body(&self) -> Result {
         let b = &self.body;
-        positive("body.sprung_mass_kg", b.sprung_mass_kg)?;
-        positive("body.unsprung_mass_kg", b.unsprung_mass_kg)?;
-        positive("body.cg_to_front_axle_m", b.cg_to_front_axle_m)?;
-        positive("body.cg_to_rear_axle_m", b.cg_to_rear_axle_m)?;
-        positive("body.cg_height_m", b.cg_height_m)?;
-        positive("body.yaw_inertia_kg_m2", b.yaw_inertia_kg_m2)?;
-        positive("body.roll_inertia_kg_m2", b.roll_inertia_kg_m2)?;
-        finite("body.roll_yaw_product_kg_m2", b.roll_yaw_product_kg_m2)?;
+        SPRUNG_MASS_KG.check("body.sprung_mass_kg", b.sprung_mass_kg)?;
+        UNSPRUNG_MASS_KG.check("body.unsprung_mass_kg", b.unsprung_mass_kg)?;
+        CG_TO_AXLE_M.check("body.cg_to_front_axle_m", b.cg_to_front_axle_m)?;
+        CG_TO_AXLE_M.check("body.cg_to_rear_axle_m", b.cg_to_rear_axle_m)?;
+        CG_HEIGHT_M.check("body.cg_height_m", b.cg_height_m)?;
+        YAW_INERTIA_KG_M2.check("body.yaw_inertia_kg_m2", b.yaw_inertia_kg_m2)?;
+        ROLL_INERTIA_KG_M2.check("body.roll_inertia_kg_m2", b.roll_inertia_kg_m2)?;
+        ROLL_YAW_PRODUCT_KG_M2.check("body.roll_yaw_product_kg_m2", b.roll_yaw_product_kg_m2)?;
+        limits::check_inertia_tensor(
+            b.roll_inertia_kg_m2,
+            b.yaw_inertia_kg_m2,
+            b.roll_yaw_product_kg_m2,
+        )?;
         if let Some(wheelbase_m) = b.wheelbase_m {
-            positive("body.wheelbase_m", wheelbase_m)?;
+            WHEELBASE_M.check("body.wheelbase_m", wheelbase_m)?;
             let a_plus_b_m = b.cg_to_front_axle_m + b.cg_to_rear_axle_m;
             if (wheelbase_m - a_plus_b_m).abs() > LENGTH_TOLERANCE_M {
                 return Err(VehicleError::WheelbaseMismatch {
@@ -243,7 +257,7 @@ impl Vehicle {
     /// Track vs wheel-centre y, wheel centre above the origin at the loaded radius.
     fn check_wheel_centre(&self, axle: Axle, track_m: f64, wc: &Point3<f64>) -> Result {
         let key = axle.key();
-        positive(&format!("{key}.track_m"), track_m)?;
+        TRACK_M.check(&format!("{key}.track_m"), track_m)?;
         let wc_path = format!("{key}.hardpoints.wheel_centre");
         if (2.0 * wc.y - track_m).abs() > LENGTH_TOLERANCE_M {
             return Err(inconsistent(
@@ -251,7 +265,7 @@ impl Vehicle {
                 track_m,
                 format!(
                     "it must be twice the wheel-centre y of `{wc_path}` ({}) within {LENGTH_TOLERANCE_M} m",
-                    2.0 * wc.y
+                    Num(2.0 * wc.y)
                 ),
             ));
         }
@@ -294,9 +308,9 @@ impl Vehicle {
                 .collect();
             apart(&pts)?;
         }
-        positive("front.spring.rate_n_per_m", f.spring.rate_n_per_m)?;
-        non_negative("front.spring.preload_n", f.spring.preload_n)?;
-        non_negative(
+        SPRING_RATE_N_PER_M.check("front.spring.rate_n_per_m", f.spring.rate_n_per_m)?;
+        SPRING_PRELOAD_N.check("front.spring.preload_n", f.spring.preload_n)?;
+        DAMPER_N_S_PER_M.check(
             "front.damper.coefficient_n_s_per_m",
             f.damper.coefficient_n_s_per_m,
         )?;
@@ -373,8 +387,8 @@ impl Vehicle {
             ("rear.spring.chassis".into(), r.spring.chassis),
             ("rear.spring.member_point".into(), r.spring.member_point),
         ])?;
-        positive("rear.spring.rate_n_per_m", r.spring.rate_n_per_m)?;
-        non_negative("rear.spring.preload_n", r.spring.preload_n)?;
+        SPRING_RATE_N_PER_M.check("rear.spring.rate_n_per_m", r.spring.rate_n_per_m)?;
+        SPRING_PRELOAD_N.check("rear.spring.preload_n", r.spring.preload_n)?;
         reference("rear.damper.member", &r.damper.member, members.clone())?;
         point("rear.damper.chassis", &r.damper.chassis)?;
         point("rear.damper.member_point", &r.damper.member_point)?;
@@ -382,7 +396,7 @@ impl Vehicle {
             ("rear.damper.chassis".into(), r.damper.chassis),
             ("rear.damper.member_point".into(), r.damper.member_point),
         ])?;
-        non_negative(
+        DAMPER_N_S_PER_M.check(
             "rear.damper.coefficient_n_s_per_m",
             r.damper.coefficient_n_s_per_m,
         )?;
@@ -391,6 +405,7 @@ impl Vehicle {
 
     fn check_bushings(&self) -> Result {
         let mut first: BTreeMap<&str, String> = BTreeMap::new();
+        let mut at_first: BTreeMap<(Axle, &str), String> = BTreeMap::new();
         let front_names: Vec<String> = front_points(&self.front.hardpoints)
             .iter()
             .map(|(k, _)| (*k).to_owned())
@@ -418,6 +433,14 @@ impl Vehicle {
                 }
                 first.insert(&b.name, format!("{base}.name"));
                 reference(&format!("{base}.at"), &b.at, allowed.clone())?;
+                if let Some(first_path) = at_first.get(&(axle, b.at.as_str())) {
+                    return Err(VehicleError::DuplicateLocation {
+                        path: format!("{base}.at"),
+                        value: b.at.clone(),
+                        first_path: first_path.clone(),
+                    });
+                }
+                at_first.insert((axle, &b.at), format!("{base}.at"));
                 direction(&format!("{base}.axis"), &b.axis)?;
                 check_bushing_source(&base, b)?;
             }
@@ -436,7 +459,7 @@ fn check_arb(axle: &str, arb: &AntiRollBar, allowed: Vec<String>) -> Result {
         &format!("{axle}.anti_roll_bar.attach_point"),
         &arb.attach_point,
     )?;
-    non_negative(
+    BAR_RATE_N_PER_M.check(
         &format!("{axle}.anti_roll_bar.rate_n_per_m"),
         arb.rate_n_per_m,
     )
@@ -460,10 +483,10 @@ fn check_bushing_source(base: &str, b: &BushingSpec) -> Result {
 fn check_rubber(base: &str, r: &RubberBush) -> Result {
     let inner = format!("{base}.inner_radius_m");
     let outer = format!("{base}.outer_radius_m");
-    positive(&inner, r.inner_radius_m)?;
-    positive(&outer, r.outer_radius_m)?;
-    positive(&format!("{base}.length_m"), r.length_m)?;
-    positive(&format!("{base}.shear_modulus_pa"), r.shear_modulus_pa)?;
+    BUSH_RADIUS_M.check(&inner, r.inner_radius_m)?;
+    BUSH_RADIUS_M.check(&outer, r.outer_radius_m)?;
+    BUSH_LENGTH_M.check(&format!("{base}.length_m"), r.length_m)?;
+    SHEAR_MODULUS_PA.check(&format!("{base}.shear_modulus_pa"), r.shear_modulus_pa)?;
     greater(&outer, r.outer_radius_m, &inner, r.inner_radius_m)?;
     let min_outer = r.inner_radius_m * (1.0 + MIN_RELATIVE_WALL);
     range(
@@ -471,16 +494,19 @@ fn check_rubber(base: &str, r: &RubberBush) -> Result {
         r.outer_radius_m,
         r.outer_radius_m > min_outer,
         &format!(
-            "greater than inner_radius_m * (1 + {MIN_RELATIVE_WALL}) = {min_outer}: a thinner wall is no real bush"
+            "greater than inner_radius_m * (1 + {MIN_RELATIVE_WALL}) = {}: a thinner wall is no real bush",
+            Num(min_outer)
         ),
     )
 }
 
 fn check_stiffness(base: &str, k: &LocalStiffness) -> Result {
-    positive(&format!("{base}.x_n_per_m"), k.x_n_per_m)?;
-    positive(&format!("{base}.y_n_per_m"), k.y_n_per_m)?;
-    positive(&format!("{base}.z_n_per_m"), k.z_n_per_m)?;
-    positive(&format!("{base}.rx_nm_per_rad"), k.rx_nm_per_rad)?;
-    positive(&format!("{base}.ry_nm_per_rad"), k.ry_nm_per_rad)?;
-    positive(&format!("{base}.rz_nm_per_rad"), k.rz_nm_per_rad)
+    let t = BUSH_TRANSLATIONAL_N_PER_M;
+    let r = BUSH_ROTATIONAL_N_M_PER_RAD;
+    t.check(&format!("{base}.x_n_per_m"), k.x_n_per_m)?;
+    t.check(&format!("{base}.y_n_per_m"), k.y_n_per_m)?;
+    t.check(&format!("{base}.z_n_per_m"), k.z_n_per_m)?;
+    r.check(&format!("{base}.rx_nm_per_rad"), k.rx_nm_per_rad)?;
+    r.check(&format!("{base}.ry_nm_per_rad"), k.ry_nm_per_rad)?;
+    r.check(&format!("{base}.rz_nm_per_rad"), k.rz_nm_per_rad)
 }

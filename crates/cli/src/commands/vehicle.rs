@@ -15,7 +15,10 @@ pub(crate) enum VehicleCommand {
     /// Print the resolved vehicle: the file's tables plus the derived values (bushing
     /// stiffnesses and frames, static loads, tyre cornering and camber stiffness), SI units.
     Show(ShowArgs),
-    /// Validate a vehicle file: prints `ok: <name>`, or the error and exits with code 2.
+    /// Check a vehicle file for every analysis: parse, validate (plausibility limits),
+    /// resolve, both axles' design equilibrium and K&C, the handling model at the file's speed
+    /// (stable, finite objectives) and the rigid kinematics at design. Prints `ok: <name>`;
+    /// a bad file exits with code 2 naming the field, a stage that fails with code 1 naming it.
     Check(CheckArgs),
 }
 
@@ -126,7 +129,19 @@ fn toml_summary(r: &ResolvedVehicle) -> anyhow::Result<String> {
     ))
 }
 
+/// Everything the analyses need ([`kandc_vehicle::check`]): a bad file is bad input (exit 2,
+/// naming the field), a stage that fails on a valid file a failed computation (exit 1, naming
+/// the stage).
 fn check(path: &Path) -> CmdResult {
-    let resolved = load(Some(path))?;
-    crate::output::emit(None, &format!("ok: {}\n", resolved.vehicle.name))
+    let text = crate::vehicle_source::vehicle_text(Some(path)).map_err(Failure::input)?;
+    let source = path.display().to_string();
+    let report = kandc_vehicle::check(&text).map_err(|e| match Failure::vehicle(e) {
+        Failure::BadInput(e) => Failure::BadInput(e.context(source.clone())),
+        Failure::Computation(e) => Failure::Computation(e.context(source.clone())),
+        other => other,
+    })?;
+    crate::output::emit(
+        None,
+        &format!("ok: {}\n", report.evaluation.resolved.vehicle.name),
+    )
 }

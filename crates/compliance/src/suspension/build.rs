@@ -119,6 +119,23 @@ fn push_bushing(
     Ok(())
 }
 
+/// Refuse two bushings at one point: the multi-link joins a member at each chassis point
+/// through the one bushing found there, so a second one would be left out of the model.
+fn check_unique_at(axle: &str, bushings: &[BushingInput]) -> Result<(), Error> {
+    for (j, b) in bushings.iter().enumerate() {
+        if let Some(first) = bushings[..j].iter().find(|a| a.at == b.at) {
+            return Err(build_error(
+                axle,
+                format!(
+                    "bushings `{}` and `{}` are both at `{}`: one point takes one bushing",
+                    first.name, b.name, b.at
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn contact_patch(wc: &Point3<f64>, spin: &Vector3<f64>, radius: f64) -> Point3<f64> {
     // Downward direction in the wheel plane: -z with its component along the spin axis removed.
     let down = -(Vector3::z() - spin * spin.z).normalize();
@@ -150,6 +167,7 @@ pub fn add_double_wishbone_side(
     for (n, p) in &named {
         check_point(axle, n, p)?;
     }
+    check_unique_at(axle, &input.bushings)?;
     let spin = pick_v(&h.spin_axis, side).normalize();
     let s = side.sign();
     let tag = if s > 0.0 { "left" } else { "right" };
@@ -242,6 +260,7 @@ pub fn add_multi_link_side(
     let s = side.sign();
     let tag = if s > 0.0 { "left" } else { "right" };
     check_point(axle, "wheel_centre", &input.upright.wheel_centre)?;
+    check_unique_at(axle, &input.bushings)?;
     let spin = pick_v(&input.upright.spin_axis, side).normalize();
     let wc = pick(&input.upright.wheel_centre, side);
     let upright = model.add_body(&format!("upright_{tag}"), wc);
