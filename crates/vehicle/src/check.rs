@@ -38,7 +38,11 @@ pub fn check(vehicle_toml: &str) -> Result<CheckReport, Error> {
     let rear = v
         .rear_kinematics()
         .map_err(Error::kinematics("rear multi-link"))?;
-    design_kinematics(&front, Method::General, "front kinematics at design (general)")?;
+    design_kinematics(
+        &front,
+        Method::General,
+        "front kinematics at design (general)",
+    )?;
     let front_design = design_kinematics(&front, Method::ClosedForm, "front kinematics at design")?;
     let rear_design = design_kinematics(&rear, Method::General, "rear kinematics at design")?;
     let p = &evaluation.params;

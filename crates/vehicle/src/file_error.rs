@@ -136,7 +136,10 @@ pub enum VehicleError {
     },
 
     /// A direction (bush axis, spin axis) that is zero.
-    #[error("`{path}` = {} is not allowed: a direction must be non-zero", triple(value))]
+    #[error(
+        "`{path}` = {} is not allowed: a direction must be non-zero",
+        triple(value)
+    )]
     ZeroVector {
         /// Path of the direction.
         path: String,

@@ -81,8 +81,8 @@ mod schema;
 pub mod suspension;
 mod validate;
 
-pub use check::{CheckReport, check};
 pub use chain::{Chain, Evaluation, N_OBJECTIVES, evaluate};
+pub use check::{CheckReport, check};
 pub use compliance_kc::{ComplianceKc, chain_of, resolve_vehicle, vehicle_chain};
 pub use error::Error;
 pub use file_error::VehicleError;

@@ -1,6 +1,7 @@
 //! From text to a [`Vehicle`]: TOML syntax, then structure (serde, with the path of the
 //! offending key from `serde_path_to_error`), then [`Vehicle::validate`].
 
+use crate::file_error::Num;
 use crate::{Vehicle, VehicleError};
 
 /// Parse a vehicle file and validate it.
@@ -95,6 +96,7 @@ fn structure_error(text: &str, path: &str, e: &toml::de::Error) -> VehicleError 
             expected: expected_after(tail),
         };
     }
+    let message = shorten_numbers(message);
     let location = e
         .span()
         .map(|span| line_column(text, span.start))
@@ -109,6 +111,27 @@ fn structure_error(text: &str, path: &str, e: &toml::de::Error) -> VehicleError 
     }
 }
 
+/// `message` with every long number (more than 20 characters, as serde writes a float like
+/// 1e300 in full) shown as [`Num`] shows it, `{:.6e}`-style.
+fn shorten_numbers(message: &str) -> String {
+    let is_num = |c: char| c.is_ascii_digit() || c == '.' || c == '-';
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find(is_num) {
+        out.push_str(&rest[..start]);
+        let tail = &rest[start..];
+        let len = tail.find(|c: char| !is_num(c)).unwrap_or(tail.len());
+        let token = &tail[..len];
+        match token.parse::<f64>() {
+            Ok(v) if token.len() > 20 => out.push_str(&Num(v).to_string()),
+            _ => out.push_str(token),
+        }
+        rest = &tail[len..];
+    }
+    out.push_str(rest);
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -120,6 +143,21 @@ mod tests {
         assert_eq!(line_column(text, 6), (2, 1));
         assert_eq!(line_column(text, 9), (2, 4));
         assert_eq!(line_column(text, 1000), (3, 1));
+    }
+
+    #[test]
+    fn long_numbers_in_serde_messages_are_shortened() {
+        let long = format!(
+            "invalid type: floating point `1{}.0`, expected u32",
+            "0".repeat(300)
+        );
+        assert_eq!(
+            shorten_numbers(&long),
+            "invalid type: floating point `1.000000e300`, expected u32"
+        );
+        assert_eq!(shorten_numbers("line 26, column 18"), "line 26, column 18");
+        let e = parse_vehicle("schema_version = 1e300\n").unwrap_err();
+        assert!(e.to_string().contains("`1.000000e300`"), "{e}");
     }
 
     #[test]

@@ -7,6 +7,7 @@ use kandc_bushing::rubber::MIN_RELATIVE_WALL;
 use kandc_bushing::{LocalStiffness, RubberBush};
 use nalgebra::{Point3, Vector3};
 
+use crate::file_error::Num;
 use crate::limits::{
     self, BAR_RATE_N_PER_M, BUSH_LENGTH_M, BUSH_RADIUS_M, BUSH_ROTATIONAL_N_M_PER_RAD,
     BUSH_TRANSLATIONAL_N_PER_M, CG_HEIGHT_M, CG_TO_AXLE_M, COORDINATE_M, DAMPER_N_S_PER_M,
@@ -17,7 +18,6 @@ use crate::limits::{
 use crate::points::{
     FRONT_ARB_MEMBERS, FRONT_GROUPS, chassis_keys, front_points, member_points, rear_point_names,
 };
-use crate::file_error::Num;
 use crate::{AntiRollBar, Axle, BushingSpec, SCHEMA_VERSION, Vehicle, VehicleError};
 
 /// Points of one body or joint closer than this are refused as coincident. Unit: m.
@@ -262,7 +262,7 @@ impl Vehicle {
         if (2.0 * wc.y - track_m).abs() > LENGTH_TOLERANCE_M {
             return Err(inconsistent(
                 &format!("{key}.track_m"),
-                track_m,
+                Num(track_m),
                 format!(
                     "it must be twice the wheel-centre y of `{wc_path}` ({}) within {LENGTH_TOLERANCE_M} m",
                     Num(2.0 * wc.y)
@@ -272,7 +272,7 @@ impl Vehicle {
         if wc.x.abs() > LENGTH_TOLERANCE_M {
             return Err(inconsistent(
                 &format!("{wc_path}[0]"),
-                wc.x,
+                Num(wc.x),
                 format!(
                     "it must be 0 within {LENGTH_TOLERANCE_M} m: the axle frame's origin is below the wheel centres"
                 ),
@@ -282,9 +282,10 @@ impl Vehicle {
         if (wc.z - r).abs() > LENGTH_TOLERANCE_M {
             return Err(inconsistent(
                 &format!("{wc_path}[2]"),
-                wc.z,
+                Num(wc.z),
                 format!(
-                    "it must be `tyres.loaded_radius_m` = {r} within {LENGTH_TOLERANCE_M} m: the axle frame's origin is on the ground"
+                    "it must be `tyres.loaded_radius_m` = {} within {LENGTH_TOLERANCE_M} m: the axle frame's origin is on the ground",
+                    Num(r)
                 ),
             ));
         }
@@ -350,7 +351,7 @@ impl Vehicle {
                         pts.iter()
                             .find(|(k, _)| *k == key)
                             .map_or(String::new(), |(_, p)| {
-                                format!("[{}, {}, {}]", p.x, p.y, p.z)
+                                format!("[{}, {}, {}]", Num(p.x), Num(p.y), Num(p.z))
                             }),
                         format!(
                             "a member of kind {} has only {}",

@@ -4,4 +4,5 @@
 mod checks;
 mod common;
 mod derivatives;
+mod fuzz;
 mod vehicle;

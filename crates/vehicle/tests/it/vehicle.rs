@@ -231,11 +231,14 @@ fn error_messages_carry_the_value_and_the_rule() {
     );
     assert_eq!(
         bad("zero-mass.toml"),
-        "`body.unsprung_mass_kg` = 0 is not allowed: it must be greater than zero"
+        format!(
+            "`body.unsprung_mass_kg` = 0 is not allowed: it must be from 1 to 20000 kg ({})",
+            kandc_vehicle::limits::UNSPRUNG_MASS_KG.reason
+        )
     );
     assert_eq!(
         bad("nan-mass.toml"),
-        "`body.sprung_mass_kg` = NaN is not allowed: it must be a finite number"
+        "`body.sprung_mass_kg` = not a number is not allowed: it must be a finite number"
     );
     assert!(bad("unknown-front-kind.toml").contains("\"macpherson\""));
     assert!(bad("unknown-front-kind.toml").contains("double_wishbone"));
@@ -256,7 +259,7 @@ enum Mutation {
     Number(f64, String),
 }
 
-fn number_tokens(text: &str) -> Vec<(usize, usize)> {
+pub(crate) fn number_tokens(text: &str) -> Vec<(usize, usize)> {
     let bytes = text.as_bytes();
     let is_num = |c: u8| c.is_ascii_digit() || matches!(c, b'.' | b'e' | b'E' | b'+' | b'-');
     let mut out = Vec::new();
@@ -362,4 +365,334 @@ proptest! {
             }
         }
     }
+}
+
+/// One mutation of the reference file per row: the text replaced (once, exactly), its
+/// replacement, and the field path the refusal must name. Each limit of
+/// `kandc_vehicle::limits` is tried just outside its boundary.
+const BAD_MUTATIONS: &[(&str, &str, &str)] = &[
+    // Lengths and hardpoint coordinates (|x| <= 5 m in the axle frame).
+    (
+        "tie_rod_inner = [-0.200, 0.37625, 0.3575]",
+        "tie_rod_inner = [-0.200, 1e300, 0.3575]",
+        "front.hardpoints.tie_rod_inner[1]",
+    ),
+    (
+        "damper_chassis = [-0.040, 0.47625, 0.6799]",
+        "damper_chassis = [-0.040, 0.47625, 5.000001]",
+        "front.hardpoints.damper_chassis[2]",
+    ),
+    (
+        "chassis = [0.723, 0.3929, 0.258]",
+        "chassis = [-5.000001, 0.3929, 0.258]",
+        "rear.members.trailing_link.chassis[0]",
+    ),
+    (
+        "chassis = [0.150, 0.5800, 0.645]",
+        "chassis = [0.150, 0.5800, 1e300]",
+        "rear.damper.chassis[2]",
+    ),
+    (
+        "attach_point = [0.250, 0.5663, 0.203]",
+        "attach_point = [0.250, 5.1, 0.203]",
+        "rear.anti_roll_bar.attach_point[1]",
+    ),
+    (
+        "cg_to_front_axle_m = 1.4526",
+        "cg_to_front_axle_m = 5.0001",
+        "body.cg_to_front_axle_m",
+    ),
+    (
+        "cg_to_rear_axle_m = 1.2495",
+        "cg_to_rear_axle_m = 0.0499",
+        "body.cg_to_rear_axle_m",
+    ),
+    (
+        "cg_height_m = 0.330",
+        "cg_height_m = 3.001",
+        "body.cg_height_m",
+    ),
+    (
+        "cg_height_m = 0.330",
+        "cg_height_m = 0.0499",
+        "body.cg_height_m",
+    ),
+    (
+        "cg_height_m = 0.330",
+        "cg_height_m = 0.330\nwheelbase_m = 10.001",
+        "body.wheelbase_m",
+    ),
+    // Masses and inertias.
+    (
+        "sprung_mass_kg = 1067.0",
+        "sprung_mass_kg = 1.0e5001",
+        "body.sprung_mass_kg",
+    ),
+    (
+        "sprung_mass_kg = 1067.0",
+        "sprung_mass_kg = 100001.0",
+        "body.sprung_mass_kg",
+    ),
+    (
+        "sprung_mass_kg = 1067.0",
+        "sprung_mass_kg = 9.99",
+        "body.sprung_mass_kg",
+    ),
+    (
+        "unsprung_mass_kg = 595.0",
+        "unsprung_mass_kg = 0.999",
+        "body.unsprung_mass_kg",
+    ),
+    (
+        "unsprung_mass_kg = 595.0",
+        "unsprung_mass_kg = 20001.0",
+        "body.unsprung_mass_kg",
+    ),
+    (
+        "yaw_inertia_kg_m2 = 3016.6",
+        "yaw_inertia_kg_m2 = 1.0001e7",
+        "body.yaw_inertia_kg_m2",
+    ),
+    (
+        "yaw_inertia_kg_m2 = 3016.6",
+        "yaw_inertia_kg_m2 = 0.999",
+        "body.yaw_inertia_kg_m2",
+    ),
+    (
+        "roll_inertia_kg_m2 = 267.0",
+        "roll_inertia_kg_m2 = 0.0999",
+        "body.roll_inertia_kg_m2",
+    ),
+    (
+        "roll_inertia_kg_m2 = 267.0",
+        "roll_inertia_kg_m2 = 1.0001e6",
+        "body.roll_inertia_kg_m2",
+    ),
+    (
+        "roll_yaw_product_kg_m2 = 0.0",
+        "roll_yaw_product_kg_m2 = -1.0001e6",
+        "body.roll_yaw_product_kg_m2",
+    ),
+    // Not positive definite: sqrt(267 * 3016.6) = 897.46 kg m^2 (by hand).
+    (
+        "roll_yaw_product_kg_m2 = 0.0",
+        "roll_yaw_product_kg_m2 = 897.5",
+        "body.roll_yaw_product_kg_m2",
+    ),
+    (
+        "roll_yaw_product_kg_m2 = 0.0",
+        "roll_yaw_product_kg_m2 = -897.5",
+        "body.roll_yaw_product_kg_m2",
+    ),
+    // Steering, speed, sweep.
+    ("ratio = 16.0", "ratio = 1e-300", "steering.ratio"),
+    ("ratio = 16.0", "ratio = 0.999", "steering.ratio"),
+    ("ratio = 16.0", "ratio = 100.001", "steering.ratio"),
+    ("speed_kmh = 100.0", "speed_kmh = 1e300", "test.speed_kmh"),
+    ("speed_kmh = 100.0", "speed_kmh = 500.001", "test.speed_kmh"),
+    ("speed_kmh = 100.0", "speed_kmh = 0.999", "test.speed_kmh"),
+    (
+        "sweep_min_hz = 0.1",
+        "sweep_min_hz = 0.00999",
+        "test.sweep_min_hz",
+    ),
+    (
+        "sweep_max_hz = 3.0",
+        "sweep_max_hz = 20.001",
+        "test.sweep_max_hz",
+    ),
+    (
+        "sweep_max_hz = 3.0",
+        "sweep_max_hz = 1e22",
+        "test.sweep_max_hz",
+    ),
+    // Tracks.
+    ("track_m = 1.5083", "track_m = 5.0001", "front.track_m"),
+    ("track_m = 1.4878", "track_m = 0.2999", "rear.track_m"),
+    // Springs, dampers, bars.
+    (
+        "rate_n_per_m = 73574.1",
+        "rate_n_per_m = 999.0",
+        "front.spring.rate_n_per_m",
+    ),
+    (
+        "rate_n_per_m = 52000.0",
+        "rate_n_per_m = 1.0001e7",
+        "rear.spring.rate_n_per_m",
+    ),
+    (
+        "preload_n = 4566.0",
+        "preload_n = 1.0001e6",
+        "front.spring.preload_n",
+    ),
+    (
+        "preload_n = 3750.0",
+        "preload_n = -0.001",
+        "rear.spring.preload_n",
+    ),
+    (
+        "coefficient_n_s_per_m = 15054.5",
+        "coefficient_n_s_per_m = 1e180",
+        "front.damper.coefficient_n_s_per_m",
+    ),
+    (
+        "coefficient_n_s_per_m = 15000.0",
+        "coefficient_n_s_per_m = 1.0001e6",
+        "rear.damper.coefficient_n_s_per_m",
+    ),
+    (
+        "coefficient_n_s_per_m = 15000.0",
+        "coefficient_n_s_per_m = -0.001",
+        "rear.damper.coefficient_n_s_per_m",
+    ),
+    (
+        "rate_n_per_m = 15000.0",
+        "rate_n_per_m = 1.0001e7",
+        "front.anti_roll_bar.rate_n_per_m",
+    ),
+    (
+        "rate_n_per_m = 6000.0",
+        "rate_n_per_m = -1.0",
+        "rear.anti_roll_bar.rate_n_per_m",
+    ),
+    // Bushings: rubber geometry and modulus, explicit stiffness.
+    (
+        "inner_radius_m = 0.012, outer_radius_m = 0.030",
+        "inner_radius_m = 0.000999, outer_radius_m = 0.030",
+        "front.bushings[0].rubber.inner_radius_m",
+    ),
+    (
+        "inner_radius_m = 0.012, outer_radius_m = 0.030",
+        "inner_radius_m = 0.012, outer_radius_m = 0.5001",
+        "front.bushings[0].rubber.outer_radius_m",
+    ),
+    (
+        "outer_radius_m = 0.040, length_m = 0.060",
+        "outer_radius_m = 0.040, length_m = 0.5001",
+        "front.bushings[1].rubber.length_m",
+    ),
+    (
+        "length_m = 0.065, shear_modulus_pa = 0.7e6",
+        "length_m = 0.065, shear_modulus_pa = 9999.0",
+        "rear.bushings[3].rubber.shear_modulus_pa",
+    ),
+    (
+        "length_m = 0.065, shear_modulus_pa = 0.7e6",
+        "length_m = 0.065, shear_modulus_pa = 1.0001e8",
+        "rear.bushings[3].rubber.shear_modulus_pa",
+    ),
+    (
+        "rubber = { inner_radius_m = 0.010, outer_radius_m = 0.022, length_m = 0.040, shear_modulus_pa = 1.0e6 }",
+        "stiffness = { x_n_per_m = 2.0e6, y_n_per_m = 1.0001e10, z_n_per_m = 7.0e6, rx_nm_per_rad = 50.0, ry_nm_per_rad = 300.0, rz_nm_per_rad = 310.0 }",
+        "rear.bushings[2].stiffness.y_n_per_m",
+    ),
+    (
+        "rubber = { inner_radius_m = 0.010, outer_radius_m = 0.022, length_m = 0.040, shear_modulus_pa = 1.0e6 }",
+        "stiffness = { x_n_per_m = 999.0, y_n_per_m = 8.0e6, z_n_per_m = 7.0e6, rx_nm_per_rad = 50.0, ry_nm_per_rad = 300.0, rz_nm_per_rad = 310.0 }",
+        "rear.bushings[2].stiffness.x_n_per_m",
+    ),
+    (
+        "rubber = { inner_radius_m = 0.010, outer_radius_m = 0.022, length_m = 0.040, shear_modulus_pa = 1.0e6 }",
+        "stiffness = { x_n_per_m = 2.0e6, y_n_per_m = 8.0e6, z_n_per_m = 7.0e6, rx_nm_per_rad = 0.00999, ry_nm_per_rad = 300.0, rz_nm_per_rad = 310.0 }",
+        "rear.bushings[2].stiffness.rx_nm_per_rad",
+    ),
+    (
+        "rubber = { inner_radius_m = 0.010, outer_radius_m = 0.022, length_m = 0.040, shear_modulus_pa = 1.0e6 }",
+        "stiffness = { x_n_per_m = 2.0e6, y_n_per_m = 8.0e6, z_n_per_m = 7.0e6, rx_nm_per_rad = 50.0, ry_nm_per_rad = 300.0, rz_nm_per_rad = 1.0001e8 }",
+        "rear.bushings[2].stiffness.rz_nm_per_rad",
+    ),
+    // Duplicate bushings at one point (front hardpoint, rear member point).
+    (
+        "at = \"uca_chassis_back\"",
+        "at = \"uca_chassis_front\"",
+        "front.bushings[3].at",
+    ),
+    (
+        "at = \"upper_arm.chassis_back\"",
+        "at = \"upper_arm.chassis_front\"",
+        "rear.bushings[1].at",
+    ),
+    (
+        "at = \"lateral_link.chassis\"",
+        "at = \"trailing_link.chassis\"",
+        "rear.bushings[3].at",
+    ),
+];
+
+#[test]
+fn every_limit_and_duplicate_is_refused_with_its_field_path() {
+    let mut failures = Vec::new();
+    for (from, to, path) in BAD_MUTATIONS {
+        assert_eq!(SEDAN.matches(from).count(), 1, "`{from}` must occur once");
+        let text = SEDAN.replacen(from, to, 1);
+        match kandc_vehicle::check(&text) {
+            Ok(_) => failures.push(format!("`{to}`: accepted")),
+            Err(kandc_vehicle::Error::File(e)) => {
+                let message = e.to_string();
+                if e.path() != *path || !message.contains(&format!("`{path}`")) {
+                    failures.push(format!("`{to}`: expected `{path}`, got {message}"));
+                }
+                // Numbers in the message are short and never "NaN".
+                if message.contains("NaN")
+                    || message
+                        .split(' ')
+                        .any(|w| w.len() > 40 && w.chars().all(|c| c.is_ascii_digit() || c == '.'))
+                {
+                    failures.push(format!("`{to}`: long or NaN number in {message}"));
+                }
+            }
+            Err(e) => failures.push(format!("`{to}`: not a file error: {e}")),
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_limits_themselves_are_accepted() {
+    // Just inside the boundaries the file still passes every stage.
+    for (from, to) in [
+        ("speed_kmh = 100.0", "speed_kmh = 500.0"),
+        ("ratio = 16.0", "ratio = 1.0"),
+        ("sweep_max_hz = 3.0", "sweep_max_hz = 20.0"),
+        (
+            "coefficient_n_s_per_m = 15054.5",
+            "coefficient_n_s_per_m = 1e6",
+        ),
+        (
+            "damper_chassis = [-0.040, 0.47625, 0.6799]",
+            "damper_chassis = [-0.040, 0.47625, 5.0]",
+        ),
+        (
+            "roll_yaw_product_kg_m2 = 0.0",
+            "roll_yaw_product_kg_m2 = 897.4",
+        ),
+    ] {
+        let text = SEDAN.replacen(from, to, 1);
+        if let Err(e) = kandc_vehicle::check(&text) {
+            panic!("`{to}` refused: {e:?}");
+        }
+    }
+}
+
+#[test]
+fn the_compliance_builder_refuses_two_bushings_at_one_point() {
+    // Past the file's validation (a resolved vehicle edited in code), the builder itself
+    // returns a typed error rather than leaving the second bushing out and indexing past it.
+    let mut r = sedan().resolve().unwrap();
+    let mut second = r
+        .bushings
+        .iter()
+        .find(|b| b.name == "trailing_link")
+        .unwrap()
+        .clone();
+    second.name = "trailing_link_2".into();
+    r.bushings.push(second);
+    let e = kandc_vehicle::suspension::axle_model(&r, Axle::Rear).unwrap_err();
+    let message = format!("{e}: {}", std::error::Error::source(&e).unwrap());
+    assert!(!e.is_bad_input(), "{message}");
+    assert!(
+        message
+            .contains("`trailing_link` and `trailing_link_2` are both at `trailing_link.chassis`"),
+        "{message}"
+    );
 }
