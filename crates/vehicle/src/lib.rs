@@ -25,9 +25,12 @@
 //!
 //! [`parse_vehicle`] checks TOML syntax, structure and then [`Vehicle::validate`]; every
 //! [`VehicleError`] names the field's path in the file (e.g.
-//! `front.bushings[2].rubber.outer_radius_m`), the value found and what is allowed. The chain's
+//! `front.bushings[2].rubber.outer_radius_m`), the value found and what is allowed; every number
+//! must lie within its plausibility limit ([`limits`], each with its unit and reason). The chain's
 //! failures (an equilibrium that does not converge, an unstable handling model) are the other
-//! variants of [`Error`]. No input makes it panic.
+//! variants of [`Error`]. No input makes it panic. [`check`] runs every stage the analyses
+//! need (design equilibrium, K&C, a stable handling model with finite objectives, the rigid
+//! kinematics at design) and returns the first failure.
 //!
 //! # Example
 //!

@@ -141,8 +141,11 @@ fn reference(path: &str, value: &str, allowed: Vec<String>) -> Result {
 impl Vehicle {
     /// Check every value of the vehicle; the first problem found is returned.
     ///
-    /// Beyond the structure serde checks: numbers finite; lengths, masses, inertias,
-    /// stiffnesses, radii and moduli greater than zero; r2 > r1; points of one body or joint at
+    /// Beyond the structure serde checks: numbers finite; every number but the tyre data
+    /// within its plausibility limit ([`crate::limits`]: coordinates, lengths, masses,
+    /// inertias, rates, stiffnesses, radii, moduli, ratio, speed, frequencies) and the sprung
+    /// inertia tensor positive definite ([`crate::limits::check_inertia_tensor`]); the tyre
+    /// data's numbers greater than zero; r2 > r1; no two bushings at one point; points of one body or joint at
     /// least [`MIN_POINT_SEPARATION_M`] apart; directions non-zero; every reference (bushing
     /// `at`, spring, damper and anti-roll bar member) resolved; bushing names unique; each
     /// bushing with exactly one of `rubber` or `stiffness`; the wheelbase (when given) equal to
