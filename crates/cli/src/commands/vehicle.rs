@@ -135,10 +135,14 @@ fn toml_summary(r: &ResolvedVehicle) -> anyhow::Result<String> {
 fn check(path: &Path) -> CmdResult {
     let text = crate::vehicle_source::vehicle_text(Some(path)).map_err(Failure::input)?;
     let source = path.display().to_string();
-    let report = kandc_vehicle::check(&text).map_err(|e| match Failure::vehicle(e) {
-        Failure::BadInput(e) => Failure::BadInput(e.context(source.clone())),
-        Failure::Computation(e) => Failure::Computation(e.context(source.clone())),
-        other => other,
+    let report = kandc_vehicle::check(&text).map_err(|e| {
+        let bad_input = e.is_bad_input();
+        let e = anyhow::Error::new(e).context(source);
+        if bad_input {
+            Failure::input(e)
+        } else {
+            Failure::compute(e)
+        }
     })?;
     crate::output::emit(
         None,
