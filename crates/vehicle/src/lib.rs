@@ -25,9 +25,12 @@
 //!
 //! [`parse_vehicle`] checks TOML syntax, structure and then [`Vehicle::validate`]; every
 //! [`VehicleError`] names the field's path in the file (e.g.
-//! `front.bushings[2].rubber.outer_radius_m`), the value found and what is allowed. The chain's
+//! `front.bushings[2].rubber.outer_radius_m`), the value found and what is allowed; every number
+//! must lie within its plausibility limit ([`limits`], each with its unit and reason). The chain's
 //! failures (an equilibrium that does not converge, an unstable handling model) are the other
-//! variants of [`Error`]. No input makes it panic.
+//! variants of [`Error`]. No input makes it panic. [`check`] runs every stage the analyses
+//! need (design equilibrium, K&C, a stable handling model with finite objectives, the rigid
+//! kinematics at design) and returns the first failure.
 //!
 //! # Example
 //!
@@ -66,11 +69,13 @@
 //! - ISO 8855:2011, road vehicles, vehicle dynamics vocabulary (axes).
 
 mod chain;
+mod check;
 mod compliance_kc;
 mod error;
 mod file_error;
 mod kc;
 mod kinematics;
+pub mod limits;
 pub mod params;
 mod parse;
 mod points;
@@ -80,6 +85,7 @@ pub mod suspension;
 mod validate;
 
 pub use chain::{Chain, Evaluation, N_OBJECTIVES, evaluate};
+pub use check::{CheckReport, check};
 pub use compliance_kc::{ComplianceKc, chain_of, resolve_vehicle, vehicle_chain};
 pub use error::Error;
 pub use file_error::VehicleError;
