@@ -67,7 +67,7 @@ pub struct LateralCoefficients {
     pub pdy1: f64,
     /// PEY1: curvature factor `E` (<= 1), 1.
     pub pey1: f64,
-    /// UNLOADED_RADIUS `R0`, m (the aligning-torque terms scale with it; the lateral force
+    /// `UNLOADED_RADIUS` `R0`, m (the aligning-torque terms scale with it; the lateral force
     /// does not read it).
     pub unloaded_radius_m: f64,
 }

@@ -7,7 +7,6 @@ use kandc_handling3dof::objectives::{ObjectiveSettings, objectives_with};
 use kandc_kinematics::VehicleKc;
 
 use crate::ResolvedVehicle;
-use crate::compliance_kc::vehicle_chain;
 use crate::error::Error;
 use crate::kc::{KcModel, StiffnessId};
 use crate::params::{RollDamping, handling_params_from_kc};
@@ -110,7 +109,12 @@ pub struct Evaluation {
 /// one call: parse, validate, resolve, build both axles' models, solve their K&C at design,
 /// map them into the handling model and evaluate f1...f6.
 pub fn evaluate(vehicle_toml: &str) -> Result<Evaluation, Error> {
-    let chain = vehicle_chain(vehicle_toml)?;
+    evaluate_resolved(crate::resolve_vehicle(vehicle_toml)?)
+}
+
+/// [`evaluate`] for a vehicle already parsed and resolved.
+pub fn evaluate_resolved(resolved: ResolvedVehicle) -> Result<Evaluation, Error> {
+    let chain = crate::chain_of(resolved)?;
     let kc = chain.model.coefficients(&chain.design_scales())?;
     let params = chain.params_of_kc(&kc)?;
     let objectives = chain.objectives_of_params(&params)?;

@@ -3,7 +3,7 @@
 use kandc_handling3dof::{StateSpace, TransferFunctions, frequency_response};
 use kandc_kinematics::{Method, Suspension, WheelKinematics};
 
-use crate::chain::{Evaluation, evaluate};
+use crate::chain::Evaluation;
 use crate::error::Error;
 
 /// What [`check`] computed on its way: the file's evaluation at design and both axles' rigid
@@ -23,14 +23,20 @@ pub struct CheckReport {
 ///
 /// In order: parse, validate (with the [`crate::limits`]) and resolve; both axles' models
 /// (assembly and design equilibrium) and their K&C coefficients; the handling parameters and
-/// f1...f6 at the file's test speed ([`evaluate`]); the rigid kinematics of both axles at design
+/// f1...f6 at the file's test speed ([`crate::evaluate`]); the rigid kinematics of both axles at design
 /// (the front by the closed form and by the general solver, the rear by the general solver),
 /// every value finite; the handling model's state space at the file's speed, stable; and its
 /// frequency response finite at both ends of the file's sweep band. A file that passes gives
 /// every analysis valid input: what can still fail there is a computation away from design
 /// (a travel the linkage cannot reach, a load the equilibrium does not carry).
 pub fn check(vehicle_toml: &str) -> Result<CheckReport, Error> {
-    let evaluation = evaluate(vehicle_toml)?;
+    check_resolved(crate::resolve_vehicle(vehicle_toml)?)
+}
+
+/// [`check`] for a vehicle already parsed and resolved (e.g. with its `.tir` tyres read by the
+/// caller, [`crate::parse_vehicle_with_tyres`]): every stage after the resolution.
+pub fn check_resolved(resolved: crate::ResolvedVehicle) -> Result<CheckReport, Error> {
+    let evaluation = crate::evaluate_resolved(resolved)?;
     let v = &evaluation.resolved.vehicle;
     let front = v
         .front_kinematics()

@@ -84,8 +84,8 @@ mod schema;
 pub mod suspension;
 mod validate;
 
-pub use chain::{Chain, Evaluation, N_OBJECTIVES, evaluate};
-pub use check::{CheckReport, check};
+pub use chain::{Chain, Evaluation, N_OBJECTIVES, evaluate, evaluate_resolved};
+pub use check::{CheckReport, check, check_resolved};
 pub use compliance_kc::{ComplianceKc, chain_of, resolve_vehicle, vehicle_chain};
 pub use error::Error;
 pub use file_error::VehicleError;

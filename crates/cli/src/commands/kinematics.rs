@@ -100,8 +100,8 @@ scrub_radius_mm,mechanical_trail_mm,roll_centre_height_mm,roll_centre_y_mm,kingp
 bump_steer_deg_per_m,camber_gain_deg_per_m,spring_length_mm,damper_length_mm";
 
 /// The axle's suspension from the validated vehicle file.
-fn suspension(text: &str, axle: Axle) -> Result<Suspension, Failure> {
-    let vehicle = kandc_vehicle::parse_vehicle(text).map_err(Failure::input)?;
+fn suspension(path: Option<&std::path::Path>, axle: Axle) -> Result<Suspension, Failure> {
+    let vehicle = crate::vehicle_source::load_vehicle(path).map_err(Failure::input)?;
     match axle {
         Axle::Front => vehicle.front_kinematics(),
         Axle::Rear => vehicle.rear_kinematics(),
@@ -192,9 +192,7 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     if let Some(out) = &args.out {
         check_file_target(out)?;
     }
-    let text =
-        crate::vehicle_source::vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
-    let s = suspension(&text, args.axle)?;
+    let s = suspension(args.vehicle.as_deref(), args.axle)?;
     let method = match args.axle {
         Axle::Front => Method::ClosedForm,
         Axle::Rear => Method::General,

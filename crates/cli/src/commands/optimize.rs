@@ -24,13 +24,13 @@ use kandc_study::optimisation::{
 };
 use kandc_study::sensitivity::{DEFAULT_SELECTED, sensitivity};
 use kandc_study::study::{StudySettings, select_vars};
-use kandc_vehicle::vehicle_chain;
+use kandc_vehicle::chain_of;
 use serde::Serialize;
 
 use crate::failure::{CmdResult, Failure};
 use crate::optimisation_args::OptimisationArgs;
 use crate::output::{OutFile, check_folder_target, to_json, write_folder};
-use crate::vehicle_source::vehicle_text;
+use crate::vehicle_source::load_vehicle;
 use crate::{interrupt, limits};
 
 /// Options of `kandc optimize`.
@@ -167,8 +167,9 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         n_selected: args.select,
         vars: args.vars.clone(),
     };
-    let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
-    let chain = vehicle_chain(&text).map_err(Failure::vehicle)?;
+    let vehicle = load_vehicle(args.vehicle.as_deref()).map_err(Failure::input)?;
+    let resolved = vehicle.resolve().map_err(|e| Failure::vehicle(e.into()))?;
+    let chain = chain_of(resolved).map_err(Failure::vehicle)?;
     let table = sensitivity(&chain).map_err(Failure::study)?;
     let vars = select_vars(chain.stiffnesses(), &table, &settings).map_err(Failure::study)?;
     let mut progress = progress_callback(args.optimisation.gens);

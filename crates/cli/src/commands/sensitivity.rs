@@ -14,13 +14,13 @@ use std::path::PathBuf;
 
 use kandc_study::sensitivity::{DEFAULT_SELECTED, StiffnessSensitivity, sensitivity};
 use kandc_study::study::table2_csv;
-use kandc_vehicle::vehicle_chain;
+use kandc_vehicle::chain_of;
 use serde::Serialize;
 
 use crate::failure::{CmdResult, Failure};
 use crate::limits;
 use crate::output::{check_csv, check_file_target, emit, to_json};
-use crate::vehicle_source::vehicle_text;
+use crate::vehicle_source::load_vehicle;
 
 /// Output format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -65,8 +65,9 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     if let Some(out) = &args.out {
         check_file_target(out)?;
     }
-    let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
-    let chain = vehicle_chain(&text).map_err(Failure::vehicle)?;
+    let vehicle = load_vehicle(args.vehicle.as_deref()).map_err(Failure::input)?;
+    let resolved = vehicle.resolve().map_err(|e| Failure::vehicle(e.into()))?;
+    let chain = chain_of(resolved).map_err(Failure::vehicle)?;
     let table = sensitivity(&chain).map_err(Failure::study)?;
     let selected = table.most_influential(args.select);
     let out = match args.format {

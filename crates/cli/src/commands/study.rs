@@ -25,7 +25,7 @@ use super::optimize::{progress_callback, stop_reason};
 use crate::failure::{CmdResult, Failure};
 use crate::optimisation_args::OptimisationArgs;
 use crate::output::{OutFile, check_folder_target, emit, write_folder};
-use crate::vehicle_source::vehicle_text;
+use crate::vehicle_source::{load_vehicle, vehicle_text};
 
 /// Options of `kandc study`.
 #[derive(Debug, clap::Args)]
@@ -61,11 +61,13 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         ..StudySettings::default()
     };
     let text = vehicle_text(args.vehicle.as_deref()).map_err(Failure::input)?;
+    let vehicle = load_vehicle(args.vehicle.as_deref()).map_err(Failure::input)?;
+    let resolved = vehicle.resolve().map_err(|e| Failure::vehicle(e.into()))?;
     let figure_failure = |e: FigureError| match e {
         FigureError::Vehicle { .. } => Failure::input(e),
         other => Failure::compute(other),
     };
-    let ctx = FigureContext::new(&text).map_err(figure_failure)?;
+    let ctx = FigureContext::from_resolved(&text, resolved).map_err(figure_failure)?;
     let mut progress = progress_callback(args.optimisation.gens);
     let result = run_study(ctx.chain(), &settings, &mut progress).map_err(Failure::study)?;
     let o = &result.optimisation;

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use kandc_vehicle::{ResolvedVehicle, parse_vehicle};
+use kandc_vehicle::ResolvedVehicle;
 
 use crate::failure::{CmdResult, Failure};
 
@@ -70,13 +70,12 @@ pub(crate) fn run(cmd: VehicleCommand) -> CmdResult {
 /// Read and resolve a vehicle file (or the embedded default); errors are bad input and name
 /// the file.
 fn load(path: Option<&Path>) -> Result<ResolvedVehicle, Failure> {
-    let text = crate::vehicle_source::vehicle_text(path).map_err(Failure::input)?;
     let source = path.map_or_else(
         || "embedded vehicle".to_owned(),
         |p| p.display().to_string(),
     );
-    parse_vehicle(&text)
-        .and_then(|v| v.resolve())
+    crate::vehicle_source::load_vehicle(path)
+        .and_then(|v| v.resolve().map_err(anyhow::Error::from))
         .with_context(|| source)
         .map_err(Failure::input)
 }
@@ -133,17 +132,23 @@ fn toml_summary(r: &ResolvedVehicle) -> anyhow::Result<String> {
 /// naming the field), a stage that fails on a valid file a failed computation (exit 1, naming
 /// the stage).
 fn check(path: &Path) -> CmdResult {
-    let text = crate::vehicle_source::vehicle_text(Some(path)).map_err(Failure::input)?;
     let source = path.display().to_string();
-    let report = kandc_vehicle::check(&text).map_err(|e| {
-        let bad_input = e.is_bad_input();
-        let e = anyhow::Error::new(e).context(source);
-        if bad_input {
-            Failure::input(e)
-        } else {
-            Failure::compute(e)
-        }
-    })?;
+    let vehicle = crate::vehicle_source::load_vehicle(Some(path))
+        .with_context(|| source.clone())
+        .map_err(Failure::input)?;
+    let report = vehicle
+        .resolve()
+        .map_err(kandc_vehicle::Error::from)
+        .and_then(kandc_vehicle::check_resolved)
+        .map_err(|e| {
+            let bad_input = e.is_bad_input();
+            let e = anyhow::Error::new(e).context(source);
+            if bad_input {
+                Failure::input(e)
+            } else {
+                Failure::compute(e)
+            }
+        })?;
     crate::output::emit(
         None,
         &format!("ok: {}\n", report.evaluation.resolved.vehicle.name),

@@ -29,27 +29,40 @@ pub struct FigureContext {
     study: OnceLock<StudyResult>,
 }
 
+/// A failure of the vehicle's chain as a figure error: a refused file is
+/// [`FigureError::Vehicle`], a K&C model that cannot be built [`FigureError::Analysis`].
+fn chain_error(e: kandc_vehicle::Error) -> FigureError {
+    if e.is_bad_input() {
+        FigureError::Vehicle {
+            id: "vehicle".to_owned(),
+            source: Box::new(e),
+        }
+    } else {
+        FigureError::Analysis {
+            id: "vehicle".to_owned(),
+            stage: "the vehicle's K&C model".to_owned(),
+            source: Box::new(e),
+        }
+    }
+}
+
 impl FigureContext {
     /// A context for a vehicle file's text, with the default budget. Fails with
     /// [`FigureError::Vehicle`] (the vehicle crate's error names the field) when the file is
     /// refused, with [`FigureError::Analysis`] when its K&C model cannot be built.
     pub fn new(vehicle_toml: &str) -> Result<Self, FigureError> {
-        let vehicle_error = |e: kandc_vehicle::Error| {
-            if e.is_bad_input() {
-                FigureError::Vehicle {
-                    id: "vehicle".to_owned(),
-                    source: Box::new(e),
-                }
-            } else {
-                FigureError::Analysis {
-                    id: "vehicle".to_owned(),
-                    stage: "the vehicle's K&C model".to_owned(),
-                    source: Box::new(e),
-                }
-            }
-        };
-        let resolved = resolve_vehicle(vehicle_toml).map_err(vehicle_error)?;
-        let chain = chain_of(resolved).map_err(vehicle_error)?;
+        let resolved = resolve_vehicle(vehicle_toml).map_err(chain_error)?;
+        Self::from_resolved(vehicle_toml, resolved)
+    }
+
+    /// A context for a vehicle the caller has already parsed and resolved (e.g. with its
+    /// `.tir` tyres read, `kandc_vehicle::parse_vehicle_with_tyres`); `vehicle_toml` is its
+    /// file's text, for the report.
+    pub fn from_resolved(
+        vehicle_toml: &str,
+        resolved: ResolvedVehicle,
+    ) -> Result<Self, FigureError> {
+        let chain = chain_of(resolved).map_err(chain_error)?;
         Ok(Self {
             vehicle_toml: vehicle_toml.to_owned(),
             chain,

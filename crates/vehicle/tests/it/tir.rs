@@ -55,7 +55,7 @@ fn stiffnesses_are_the_tir_files_by_hand() {
     let fz0p = 0.81 * 4850.0;
     let dfz = (fz - fz0p) / fz0p;
     let kya = -21.92 * fz0p * (2.0 * (fz / (2.0012 * fz0p)).atan()).sin();
-    let kyg = kya * 0.031415 + fz * (-0.32931 - 0.69553 * dfz);
+    let kyg = kya * 0.031_415 + fz * (-0.32931 - 0.69553 * dfz);
     let t = &r.front_tyre;
     assert!((t.cornering_stiffness_n_per_rad + kya).abs() < 1e-9 * kya.abs());
     assert!((t.camber_stiffness_n_per_rad + kyg).abs() < 1e-9 * kyg.abs());
