@@ -28,7 +28,8 @@ pub(crate) fn load_vehicle(path: Option<&Path>) -> anyhow::Result<kandc_vehicle:
     let vehicle = kandc_vehicle::parse_vehicle_with_tyres(&text, |file| {
         let full = folder.join(file);
         std::fs::read_to_string(&full).map_err(|e| format!("{}: {e}", full.display()))
-    })?;
+    })
+    .map_err(kandc_vehicle::Error::from)?;
     let t = &vehicle.tyres;
     let mut reported: Vec<&str> = Vec::new();
     for (key, file, tir) in [
