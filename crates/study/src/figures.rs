@@ -29,6 +29,7 @@ mod kinematics_data;
 mod model;
 mod optimisation;
 mod registry;
+mod tyre;
 
 pub use alignment::{FIG20_TOE_DEG, FIG21_CAMBER_DEG, fig20, fig21};
 pub use bushing::{FIG04_ANGLE_MAX_DEG, FIG04_DEFLECTION_MAX_MM, fig04};
@@ -45,3 +46,7 @@ pub use optimisation::{
     pareto_figure, sensitivity_figure,
 };
 pub use registry::{FigureBuilder, FigureSpec, REGISTRY, all_figures, figure, figure_ids};
+pub use tyre::{
+    FIG_TYRE_COMBINED_SLIP_ANGLES_DEG, FIG_TYRE_LOAD_FRACTIONS, FIG_TYRE_SLIP_ANGLE_MAX_DEG,
+    FIG_TYRE_SLIP_RATIO_MAX, REFERENCE_TYRE_TIR, fig_tyre, fig_tyre_samples,
+};

@@ -36,6 +36,7 @@ macro_rules! spec {
 /// `figures/` and add one line here.
 pub const REGISTRY: &[FigureSpec] = &[
     spec!("fig04", bushing::fig04),
+    spec!("fig_tyre", tyre::fig_tyre),
     spec!("fig08", kinematics::fig08),
     spec!("fig09", kinematics::fig09),
     spec!("fig11", compliance::fig11),
