@@ -1,5 +1,6 @@
 //! `MIN:MAX:STEP`: the one range type of every sweep option (`--freq`, `--lat-acc`,
-//! `--travel`, `--range`).
+//! `--travel`, `--range`, and `kandc tyre`'s `--slip-angle-deg`, `--slip-ratio`, which also
+//! take one value: [`ValueOrRange`]).
 //!
 //! Parsing happens in two steps, both bad input (exit 2) naming the option:
 //!
@@ -84,6 +85,56 @@ pub(crate) const LOAD_TORQUE: RangeSpec = RangeSpec {
     to_si: 1.0,
 };
 
+/// `kandc tyre --slip-angle-deg`: -90 to 90 degrees (the Magic Formula's `tan α` is
+/// unbounded at ±90°; the command refuses exactly ±90 itself).
+pub(crate) const SLIP_ANGLE: RangeSpec = RangeSpec {
+    flag: "--slip-angle-deg",
+    unit: "deg",
+    lowest: -90.0,
+    highest: 90.0,
+    to_si: 1.0,
+};
+
+/// `kandc tyre --slip-ratio`: any finite slip ratio (dimensionless; the tyre file's own
+/// validity range clamps it, and the command says so).
+pub(crate) const SLIP_RATIO: RangeSpec = RangeSpec {
+    flag: "--slip-ratio",
+    unit: "",
+    lowest: f64::NEG_INFINITY,
+    highest: f64::INFINITY,
+    to_si: 1.0,
+};
+
+/// A sweep option that also takes one value: `A` or `MIN:MAX:STEP`; one value `A` is the
+/// range `A:A:1` (checked by [`Range::values`] like any other).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ValueOrRange(pub(crate) Range);
+
+impl FromStr for ValueOrRange {
+    type Err = RangeError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        if s.contains(':') {
+            return s.parse().map(Self);
+        }
+        let v: f64 = s
+            .trim()
+            .parse()
+            .map_err(|_| RangeError::NotValue { text: s.to_owned() })?;
+        if !v.is_finite() {
+            return Err(RangeError::NotFinite {
+                text: s.to_owned(),
+                what: "the value",
+            });
+        }
+        Ok(Self(Range {
+            min: v,
+            max: v,
+            step: 1.0,
+        }))
+    }
+}
+
 /// A parsed `MIN:MAX:STEP`, in the option's unit (not yet checked against its [`RangeSpec`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Range {
@@ -101,6 +152,12 @@ pub(crate) enum RangeError {
     /// Not three numbers separated by `:`.
     #[error("`{text}` is not MIN:MAX:STEP (three numbers, e.g. -80:80:5)")]
     Syntax {
+        /// The text given.
+        text: String,
+    },
+    /// Neither one number nor `MIN:MAX:STEP` (an option that takes either).
+    #[error("`{text}` is neither a number nor MIN:MAX:STEP (e.g. 2.5 or -10:10:0.5)")]
+    NotValue {
         /// The text given.
         text: String,
     },
@@ -168,37 +225,49 @@ impl Range {
     /// `min, min + step, ...` up to `max` (inclusive within 1e-9 of a step), checked against
     /// `spec` and converted to SI (`spec.to_si`).
     pub(crate) fn values(&self, spec: &RangeSpec) -> Result<Vec<f64>, RangeError> {
+        // A value with the option's unit, `-1 Hz`; a dimensionless option has none, `-1`.
+        let u = |v: f64| {
+            if spec.unit.is_empty() {
+                show(v)
+            } else {
+                format!("{} {}", show(v), spec.unit)
+            }
+        };
         let refuse = |reason: String| RangeError::Refused {
             flag: spec.flag,
-            range: format!("{self} {}", spec.unit),
+            range: if spec.unit.is_empty() {
+                self.to_string()
+            } else {
+                format!("{self} {}", spec.unit)
+            },
             reason,
         };
-        let u = spec.unit;
         if self.min < spec.lowest {
             return Err(refuse(format!(
-                "MIN {} {u} is below the lowest allowed, {} {u}",
-                show(self.min),
-                show(spec.lowest)
+                "MIN {} is below the lowest allowed, {}",
+                u(self.min),
+                u(spec.lowest)
             )));
         }
         if self.max > spec.highest {
             return Err(refuse(format!(
-                "MAX {} {u} is above the highest allowed, {} {u}",
-                show(self.max),
-                show(spec.highest)
+                "MAX {} is above the highest allowed, {}",
+                u(self.max),
+                u(spec.highest)
             )));
         }
         if self.step <= 0.0 {
             return Err(refuse(format!(
-                "STEP {} {u} must be greater than 0 {u}",
-                show(self.step)
+                "STEP {} must be greater than {}",
+                u(self.step),
+                u(0.0)
             )));
         }
         if self.max < self.min {
             return Err(refuse(format!(
-                "MAX {} {u} is below MIN {} {u}",
-                show(self.max),
-                show(self.min)
+                "MAX {} is below MIN {}",
+                u(self.max),
+                u(self.min)
             )));
         }
         let n = ((self.max - self.min) / self.step + 1e-9).floor();
@@ -270,6 +339,17 @@ mod tests {
             ("0:1000:0.001", &FREQ, "1.000001e6 values, at most 100000"),
             ("-150:150:10", &LOAD_FORCE, ""),
             ("-6000:0:10", &LOAD_TORQUE, "MIN -6000 N m"),
+            (
+                "-95:0:1",
+                &SLIP_ANGLE,
+                "--slip-angle-deg -95:0:1 deg is not allowed: MIN -95 deg is below",
+            ),
+            (
+                "0.3:-0.3:0.1",
+                &SLIP_RATIO,
+                "--slip-ratio 0.3:-0.3:0.1 is not allowed: MAX -0.3 is below MIN 0.3",
+            ),
+            ("-1e9:1e9:1", &SLIP_RATIO, "2.000000e9 values"),
         ] {
             let got = values(text, spec);
             if words.is_empty() {
@@ -279,6 +359,29 @@ mod tests {
                 assert!(e.contains(words), "{text}: {e}");
             }
         }
+    }
+
+    #[test]
+    fn one_value_is_a_range_of_one() {
+        let one = |t: &str, spec| t.parse::<ValueOrRange>().map(|v| v.0.values(spec));
+        assert_eq!(one("2.5", &SLIP_RATIO).unwrap().unwrap(), vec![2.5]);
+        assert_eq!(one(" -4 ", &SLIP_ANGLE).unwrap().unwrap(), vec![-4.0]);
+        assert_eq!(one("-10:10:5", &SLIP_ANGLE).unwrap().unwrap().len(), 5);
+        let e = one("95", &SLIP_ANGLE).unwrap().unwrap_err().to_string();
+        assert!(
+            e.contains("MAX 95 deg is above the highest allowed, 90 deg"),
+            "{e}"
+        );
+        for bad in ["", "a", "1e"] {
+            let e = bad.parse::<ValueOrRange>().unwrap_err().to_string();
+            assert!(
+                e.contains("neither a number nor MIN:MAX:STEP"),
+                "{bad}: {e}"
+            );
+        }
+        let e = "inf".parse::<ValueOrRange>().unwrap_err().to_string();
+        assert!(e.ends_with("the value is not finite"), "{e}");
+        assert!("1:2".parse::<ValueOrRange>().is_err());
     }
 
     #[test]

@@ -14,6 +14,7 @@ use kandc_tyre::{Clamped, Pac2002, SlipInput, TirFile};
 use serde::Serialize;
 
 use crate::failure::{CmdResult, Failure};
+use crate::range::{SLIP_ANGLE, SLIP_RATIO, ValueOrRange};
 
 /// Output format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -44,7 +45,7 @@ pub(crate) struct Args {
         default_value = "0",
         allow_hyphen_values = true
     )]
-    pub(crate) slip_angle_deg: String,
+    pub(crate) slip_angle_deg: ValueOrRange,
     /// Longitudinal slip ratio: one value or MIN:MAX:STEP (positive: driving).
     #[arg(
         long,
@@ -52,7 +53,7 @@ pub(crate) struct Args {
         default_value = "0",
         allow_hyphen_values = true
     )]
-    pub(crate) slip_ratio: String,
+    pub(crate) slip_ratio: ValueOrRange,
     /// Forward speed, m/s (default: the file's LONGVL); only the rolling resistance uses it.
     #[arg(long, value_name = "V")]
     pub(crate) speed_m_per_s: Option<f64>,
@@ -68,46 +69,9 @@ pub(crate) struct Args {
     pub(crate) out: Option<PathBuf>,
 }
 
-/// The most points a sweep may have (the product of both slip ranges).
+/// The most points a sweep may have (the product of both slip ranges; each range alone holds
+/// at most [`crate::range::MAX_POINTS`]).
 const MAX_POINTS: usize = 1_000_000;
-
-/// One value, or `MIN:MAX:STEP` inclusive of MIN and of MAX when the steps reach it.
-fn parse_values(option: &str, spec: &str, unit: &str) -> anyhow::Result<Vec<f64>> {
-    let num = |what: &str, s: &str| -> anyhow::Result<f64> {
-        let v: f64 = s
-            .trim()
-            .parse()
-            .with_context(|| format!("{option} {spec:?}: {what} {s:?} is not a number{unit}"))?;
-        if !v.is_finite() {
-            anyhow::bail!("{option} {spec:?}: {what} {s:?} is not a finite number{unit}");
-        }
-        Ok(v)
-    };
-    let parts: Vec<&str> = spec.split(':').collect();
-    match parts.as_slice() {
-        [one] => Ok(vec![num("the value", one)?]),
-        [min, max, step] => {
-            let (min, max, step) = (num("MIN", min)?, num("MAX", max)?, num("STEP", step)?);
-            if step <= 0.0 {
-                anyhow::bail!("{option} {spec:?} is not allowed: the step must be positive");
-            }
-            if max < min {
-                anyhow::bail!("{option} {spec:?} is not allowed: MAX is below MIN");
-            }
-            let n = ((max - min) / step + 1e-9).floor();
-            if n >= MAX_POINTS as f64 {
-                anyhow::bail!("{option} {spec:?} is not allowed: more than {MAX_POINTS} points");
-            }
-            // Reason: n is a small non-negative integer-valued float, checked above.
-            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-            let n = n as usize;
-            Ok((0..=n).map(|i| min + step * i as f64).collect())
-        }
-        _ => anyhow::bail!(
-            "{option} {spec:?} is not allowed: expected one value or MIN:MAX:STEP{unit}"
-        ),
-    }
-}
 
 /// One output row of a sweep (the inputs as requested, before any clamping).
 #[derive(Debug, Serialize)]
@@ -276,17 +240,24 @@ fn json<T: Serialize>(rows: &[T]) -> Result<String, Failure> {
 }
 
 fn sweep(t: &Pac2002, args: &Args, fz: f64, speed: f64) -> Result<Vec<Row>, Failure> {
-    let alphas = parse_values("--slip-angle-deg", &args.slip_angle_deg, " (degrees)")
+    let alphas = args
+        .slip_angle_deg
+        .0
+        .values(&SLIP_ANGLE)
         .map_err(Failure::input)?;
-    let kappas = parse_values("--slip-ratio", &args.slip_ratio, "").map_err(Failure::input)?;
+    let kappas = args
+        .slip_ratio
+        .0
+        .values(&SLIP_RATIO)
+        .map_err(Failure::input)?;
     for &a in &alphas {
         check_angle("--slip-angle-deg", a)?;
     }
     if alphas.len() * kappas.len() > MAX_POINTS {
         return Err(Failure::input(anyhow::anyhow!(
-            "--slip-angle-deg {:?} and --slip-ratio {:?} make {} points: at most {MAX_POINTS} are allowed",
-            args.slip_angle_deg,
-            args.slip_ratio,
+            "--slip-angle-deg {} deg and --slip-ratio {} make {} points: at most {MAX_POINTS} are allowed",
+            args.slip_angle_deg.0,
+            args.slip_ratio.0,
             alphas.len() * kappas.len()
         )));
     }
@@ -399,30 +370,4 @@ pub(crate) fn run(args: &Args) -> CmdResult {
         }
     };
     crate::output::emit(args.out.as_deref(), &text)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn values_and_ranges_parse() {
-        assert_eq!(parse_values("--x", "2.5", "").unwrap(), vec![2.5]);
-        let v = parse_values("--x", "-10:10:5", "").unwrap();
-        assert_eq!(v.len(), 5);
-        assert!((v[0] + 10.0).abs() < 1e-15 && (v[4] - 10.0).abs() < 1e-12);
-        for bad in [
-            "",
-            "a",
-            "1:2",
-            "2:1:1",
-            "0:1:0",
-            "0:1:-1",
-            "1:2:3:4",
-            "inf",
-            "0:1e9:1e-3",
-        ] {
-            assert!(parse_values("--x", bad, "").is_err(), "{bad:?}");
-        }
-    }
 }
