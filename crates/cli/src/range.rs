@@ -106,16 +106,46 @@ pub(crate) const SLIP_RATIO: RangeSpec = RangeSpec {
 };
 
 /// A sweep option that also takes one value: `A` or `MIN:MAX:STEP`; one value `A` is the
-/// range `A:A:1` (checked by [`Range::values`] like any other).
+/// range `A:A:1` (checked by [`Range::values`] like any other, and named `A` in messages).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct ValueOrRange(pub(crate) Range);
+pub(crate) struct ValueOrRange {
+    range: Range,
+    single: bool,
+}
+
+impl ValueOrRange {
+    /// The values, checked against `spec` and in SI, as [`Range::values`].
+    pub(crate) fn values(&self, spec: &RangeSpec) -> Result<Vec<f64>, RangeError> {
+        self.range.values(spec).map_err(|e| match e {
+            RangeError::Refused { flag, reason, .. } if self.single => RangeError::Refused {
+                flag,
+                range: self.to_string() + if spec.unit.is_empty() { "" } else { " " } + spec.unit,
+                reason,
+            },
+            other => other,
+        })
+    }
+}
+
+impl fmt::Display for ValueOrRange {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.single {
+            f.write_str(&show(self.range.min))
+        } else {
+            self.range.fmt(f)
+        }
+    }
+}
 
 impl FromStr for ValueOrRange {
     type Err = RangeError;
 
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         if s.contains(':') {
-            return s.parse().map(Self);
+            return s.parse().map(|range| Self {
+                range,
+                single: false,
+            });
         }
         let v: f64 = s
             .trim()
@@ -127,11 +157,14 @@ impl FromStr for ValueOrRange {
                 what: "the value",
             });
         }
-        Ok(Self(Range {
-            min: v,
-            max: v,
-            step: 1.0,
-        }))
+        Ok(Self {
+            range: Range {
+                min: v,
+                max: v,
+                step: 1.0,
+            },
+            single: true,
+        })
     }
 }
 
@@ -363,7 +396,7 @@ mod tests {
 
     #[test]
     fn one_value_is_a_range_of_one() {
-        let one = |t: &str, spec| t.parse::<ValueOrRange>().map(|v| v.0.values(spec));
+        let one = |t: &str, spec| t.parse::<ValueOrRange>().map(|v| v.values(spec));
         assert_eq!(one("2.5", &SLIP_RATIO).unwrap().unwrap(), vec![2.5]);
         assert_eq!(one(" -4 ", &SLIP_ANGLE).unwrap().unwrap(), vec![-4.0]);
         assert_eq!(one("-10:10:5", &SLIP_ANGLE).unwrap().unwrap().len(), 5);

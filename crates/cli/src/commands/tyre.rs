@@ -242,12 +242,10 @@ fn json<T: Serialize>(rows: &[T]) -> Result<String, Failure> {
 fn sweep(t: &Pac2002, args: &Args, fz: f64, speed: f64) -> Result<Vec<Row>, Failure> {
     let alphas = args
         .slip_angle_deg
-        .0
         .values(&SLIP_ANGLE)
         .map_err(Failure::input)?;
     let kappas = args
         .slip_ratio
-        .0
         .values(&SLIP_RATIO)
         .map_err(Failure::input)?;
     for &a in &alphas {
@@ -256,8 +254,8 @@ fn sweep(t: &Pac2002, args: &Args, fz: f64, speed: f64) -> Result<Vec<Row>, Fail
     if alphas.len() * kappas.len() > MAX_POINTS {
         return Err(Failure::input(anyhow::anyhow!(
             "--slip-angle-deg {} deg and --slip-ratio {} make {} points: at most {MAX_POINTS} are allowed",
-            args.slip_angle_deg.0,
-            args.slip_ratio.0,
+            args.slip_angle_deg,
+            args.slip_ratio,
             alphas.len() * kappas.len()
         )));
     }
