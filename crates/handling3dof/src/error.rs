@@ -19,8 +19,8 @@ pub enum Error {
 
     /// Gravity overturns the sprung mass: the roll stiffness does not exceed `m_s g h_s`.
     #[error(
-        "total roll stiffness {roll_stiffness_n_m_per_rad:.1} N m/rad does not exceed the gravity \
-         term m_s g h_s = {gravity_term_n_m_per_rad:.1} N m/rad"
+        "total roll stiffness {roll_stiffness_n_m_per_rad:.6e} N m/rad does not exceed the gravity \
+         term m_s g h_s = {gravity_term_n_m_per_rad:.6e} N m/rad"
     )]
     RollDivergence {
         /// Front plus rear roll stiffness, N m/rad.
@@ -32,7 +32,7 @@ pub enum Error {
     /// The compliance is so large that the effective axle cornering stiffness is not positive:
     /// `1 - C s - C_gamma g <= 0` (see [`crate::AxleParams::effective`]).
     #[error(
-        "{axle} axle: compliance leaves no effective cornering stiffness (1 - C s - C_gamma g = {denominator:.4})"
+        "{axle} axle: compliance leaves no effective cornering stiffness (1 - C s - C_gamma g = {denominator:.6e})"
     )]
     ComplianceTooLarge {
         /// `"front"` or `"rear"`.
@@ -44,7 +44,7 @@ pub enum Error {
     /// The linear model is unstable at this speed (an eigenvalue with a non-negative real
     /// part, e.g. above the critical speed of an oversteering car).
     #[error(
-        "the model is unstable at {speed_m_per_s:.3} m/s (eigenvalue {real:.4} {imag:+.4}i 1/s)"
+        "the model is unstable at {speed_m_per_s:.6e} m/s (eigenvalue {real:.6e} {imag:+.6e}i 1/s)"
     )]
     Unstable {
         /// The speed, m/s.
@@ -79,7 +79,7 @@ pub enum Error {
 
     /// The inner wheel of an axle leaves the ground (vertical load not positive).
     #[error(
-        "{axle} inner wheel lifts at lateral acceleration {lat_acc_m_per_s2:.3} m/s^2 (load {load_n:.1} N)"
+        "{axle} inner wheel lifts at lateral acceleration {lat_acc_m_per_s2:.6e} m/s^2 (load {load_n:.6e} N)"
     )]
     WheelLift {
         /// `"front"` or `"rear"`.

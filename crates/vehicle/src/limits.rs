@@ -1,4 +1,4 @@
-//! Plausibility limits of the vehicle file's numbers (all but the tyre data), written once.
+//! Plausibility limits of the vehicle file's numbers, written once.
 //!
 //! Every number of the file must lie in its [`Limit`], inclusive at both ends. The limits are
 //! wide (every road vehicle, from a light quadricycle to a heavy truck, fits well inside) but
@@ -259,6 +259,63 @@ pub fn check_inertia_tensor(
         })
     }
 }
+
+/// `tyres.nominal_load_n` (FNOMIN): a wheelbarrow tyre to a mining-truck tyre.
+pub const TYRE_NOMINAL_LOAD_N: Limit = Limit {
+    min: 100.0,
+    max: 1e6,
+    unit: "N",
+    reason: "rated tyre loads range from about 1 kN (a scooter) to a few hundred kN (an earthmover)",
+};
+
+/// The dimensionless PAC2002 lateral coefficients given inline (`|pky1|`, `pky2`, `pcy1`,
+/// `pdy1`): fitted values of real tyres are of order 0.1-100.
+pub const TYRE_COEFFICIENT: Limit = Limit {
+    min: 1e-3,
+    max: 1e3,
+    unit: "",
+    reason: "fitted PAC2002 coefficients of real tyres lie between about 0.1 and 100 (|PKY1| ~ 10-40, PKY2 ~ 1-3, PCY1 ~ 1.2-1.6, PDY1 ~ 0.8-1.3)",
+};
+
+/// `tyres.pey1`: at most 1 (Pacejka 2012, section 4.3.2), and not below -100.
+pub const TYRE_CURVATURE: Limit = Limit {
+    min: -100.0,
+    max: 1.0,
+    unit: "",
+    reason: "the curvature factor E must not exceed 1 (Pacejka 2012, section 4.3.2); fitted values are of order -3 to 1",
+};
+
+/// `tyres.camber_stiffness_per_load`: camber thrust per load, 1/rad.
+pub const TYRE_CAMBER_PER_LOAD: Limit = Limit {
+    min: 0.0,
+    max: 10.0,
+    unit: "1/rad",
+    reason: "camber stiffness is about 0.05-0.2 of the cornering stiffness, i.e. about 0.5-2 per rad times the load",
+};
+
+/// `tyres.pneumatic_trail_m`.
+pub const TYRE_TRAIL_M: Limit = Limit {
+    min: 0.0,
+    max: 0.5,
+    unit: "m",
+    reason: "the pneumatic trail is a fraction of the contact length, a few cm on a car tyre",
+};
+
+/// `tyres.unloaded_radius_m`, `tyres.loaded_radius_m`.
+pub const TYRE_RADIUS_M: Limit = Limit {
+    min: 0.05,
+    max: 2.0,
+    unit: "m",
+    reason: "road-vehicle tyre radii lie between a few cm and 2 m",
+};
+
+/// `tyres.vertical_stiffness_n_per_m`.
+pub const TYRE_VERTICAL_STIFFNESS_N_PER_M: Limit = Limit {
+    min: 1e4,
+    max: 1e8,
+    unit: "N/m",
+    reason: "a passenger-car tyre has about 2e5-3e5 N/m; a decade or more either way covers every road tyre",
+};
 
 #[cfg(test)]
 mod tests {

@@ -58,10 +58,6 @@ pub(crate) fn positive(path: &str, value: f64) -> Result {
     range(path, value, value > 0.0, "greater than zero")
 }
 
-fn non_negative(path: &str, value: f64) -> Result {
-    range(path, value, value >= 0.0, "zero or greater")
-}
-
 fn greater(path: &str, value: f64, other_path: &str, other_value: f64) -> Result {
     if value > other_value {
         Ok(())
@@ -255,16 +251,17 @@ impl Vehicle {
         } else {
             Self::check_inline_tyre(&inline)?;
         }
+        limits::TYRE_TRAIL_M.check("tyres.pneumatic_trail_m", t.pneumatic_trail_m)?;
         positive("tyres.pneumatic_trail_m", t.pneumatic_trail_m)?;
-        positive("tyres.unloaded_radius_m", t.unloaded_radius_m)?;
-        positive("tyres.loaded_radius_m", t.loaded_radius_m)?;
+        limits::TYRE_RADIUS_M.check("tyres.unloaded_radius_m", t.unloaded_radius_m)?;
+        limits::TYRE_RADIUS_M.check("tyres.loaded_radius_m", t.loaded_radius_m)?;
         greater(
             "tyres.unloaded_radius_m",
             t.unloaded_radius_m,
             "tyres.loaded_radius_m",
             t.loaded_radius_m,
         )?;
-        positive(
+        limits::TYRE_VERTICAL_STIFFNESS_N_PER_M.check(
             "tyres.vertical_stiffness_n_per_m",
             t.vertical_stiffness_n_per_m,
         )
@@ -278,25 +275,14 @@ impl Vehicle {
                 path: format!("{path} (an axle without a .tir takes the inline tyre)"),
             })
         };
-        positive("tyres.nominal_load_n", v(0)?)?;
-        let pky1 = v(1)?;
-        range(
-            "tyres.pky1",
-            pky1,
-            pky1 != 0.0,
-            "non-zero (PAC2002 gives it negative)",
-        )?;
-        positive("tyres.pky2", v(2)?)?;
-        positive("tyres.pcy1", v(3)?)?;
-        positive("tyres.pdy1", v(4)?)?;
-        let pey1 = v(5)?;
-        range(
-            "tyres.pey1",
-            pey1,
-            pey1 <= 1.0,
-            "at most 1 (Pacejka 2012, section 4.3.2)",
-        )?;
-        non_negative("tyres.camber_stiffness_per_load", v(6)?)
+        limits::TYRE_NOMINAL_LOAD_N.check("tyres.nominal_load_n", v(0)?)?;
+        // PAC2002 gives PKY1 negative; only its magnitude is used.
+        limits::TYRE_COEFFICIENT.check("tyres.pky1 (its magnitude)", v(1)?.abs())?;
+        limits::TYRE_COEFFICIENT.check("tyres.pky2", v(2)?)?;
+        limits::TYRE_COEFFICIENT.check("tyres.pcy1", v(3)?)?;
+        limits::TYRE_COEFFICIENT.check("tyres.pdy1", v(4)?)?;
+        limits::TYRE_CURVATURE.check("tyres.pey1", v(5)?)?;
+        limits::TYRE_CAMBER_PER_LOAD.check("tyres.camber_stiffness_per_load", v(6)?)
     }
 
     /// Track vs wheel-centre y, wheel centre above the origin at the loaded radius.
