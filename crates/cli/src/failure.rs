@@ -72,19 +72,10 @@ impl Failure {
 /// The result of a command.
 pub(crate) type CmdResult = Result<(), Failure>;
 
-/// A number for a message: its shortest decimal form between 1e-4 and 1e6 in magnitude (and
-/// 0), `{:.6e}` beyond (never 300 digits), and words for what is not finite ("not a number",
-/// "infinity", "-infinity"), so that "NaN" never appears as a value.
+/// A number for a message, as [`kandc_vehicle::Num`] writes it (shortest decimal between 1e-4
+/// and 1e6, `{:.6e}` beyond, words for what is not finite).
 pub(crate) fn show(v: f64) -> String {
-    if v.is_nan() {
-        "not a number".to_owned()
-    } else if v.is_infinite() {
-        if v > 0.0 { "infinity" } else { "-infinity" }.to_owned()
-    } else if v == 0.0 || (1e-4..1e6).contains(&v.abs()) {
-        format!("{}", v + 0.0)
-    } else {
-        format!("{v:.6e}")
-    }
+    kandc_vehicle::Num(v).to_string()
 }
 
 #[cfg(test)]

@@ -465,20 +465,9 @@ pub fn axle_slip_angle(
 mod tests {
     use super::*;
 
+    /// The example sedan's tyre (its coefficients are the reference vehicle file's).
     fn tyre() -> LateralTyre {
-        LateralTyre {
-            tyre: LateralCoefficients {
-                nominal_load_n: 4850.0,
-                pky1: -21.92,
-                pky2: 2.0012,
-                pcy1: 1.3507,
-                pdy1: 1.0489,
-                pey1: -1.0,
-                unloaded_radius_m: 0.344,
-            }
-            .tyre(),
-            camber: CamberStiffness::PerLoad { per_rad: 1.0 },
-        }
+        crate::example::example_sedan_tyres().front
     }
 
     #[test]

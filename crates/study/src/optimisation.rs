@@ -23,18 +23,9 @@ use kandc_vehicle::{KcModel, StiffnessId};
 /// Smallest population [`OptimisationSettings::validate`] accepts.
 pub const MIN_POPULATION: usize = 4;
 
-/// A setting's number for a message: shortest decimal between 1e-4 and 1e6 (and 0),
-/// `{:.6e}` beyond, words for what is not finite (never "NaN" or 300 digits).
+/// A setting's number for a message, in the one message format ([`kandc_vehicle::Num`]).
 fn show(v: f64) -> String {
-    if v.is_nan() {
-        "not a number".to_owned()
-    } else if v.is_infinite() {
-        if v > 0.0 { "infinity" } else { "-infinity" }.to_owned()
-    } else if v == 0.0 || (1e-4..1e6).contains(&v.abs()) {
-        v.to_string()
-    } else {
-        format!("{v:.6e}")
-    }
+    kandc_vehicle::Num(v).to_string()
 }
 
 /// Settings of an optimisation run.

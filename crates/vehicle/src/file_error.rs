@@ -2,9 +2,10 @@
 
 /// A number as a message shows it: its shortest decimal form between 1e-4 and 1e6 in
 /// magnitude (and 0), `{:.6e}` beyond (never 300 digits), and words for what is not finite
-/// ("not a number", "infinity", "-infinity"), so that "NaN" never appears as a value.
+/// ("not a number", "infinity", "-infinity"), so that "NaN" never appears as a value. The one
+/// number format of every message of the vehicle crate, the study and the command line.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Num(pub(crate) f64);
+pub struct Num(pub f64);
 
 impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {

@@ -88,7 +88,7 @@ pub use chain::{Chain, Evaluation, N_OBJECTIVES, evaluate, evaluate_resolved};
 pub use check::{CheckReport, check, check_resolved};
 pub use compliance_kc::{ComplianceKc, chain_of, resolve_vehicle, vehicle_chain};
 pub use error::Error;
-pub use file_error::VehicleError;
+pub use file_error::{Num, VehicleError};
 pub use kc::{KcModel, StiffnessId};
 pub use parse::{parse_vehicle, parse_vehicle_with_tyres};
 pub use resolve::{ResolvedBushing, ResolvedTyre, ResolvedVehicle, STANDARD_GRAVITY_M_PER_S2};

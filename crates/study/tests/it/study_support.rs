@@ -129,11 +129,11 @@ impl KcModel for SeriesKc {
 
     fn coefficients(&self, scales: &[f64]) -> Result<VehicleKc, kandc_vehicle::Error> {
         assert_eq!(scales.len(), self.ids.len());
-        if let Some(s) = scales.iter().find(|&&s| s < FAIL_BELOW) {
-            return Err(kandc_vehicle::Error::DegenerateObjective {
-                index: 1,
-                value: *s,
-                what: "the closed-form test model, which fails below a scale of 0.01",
+        if scales.iter().any(|&s| s < FAIL_BELOW) {
+            // As a real equilibrium of a near-mechanism fails: a singular system.
+            return Err(kandc_vehicle::Error::Compliance {
+                stage: "the closed-form test model, below a scale of 0.01".to_owned(),
+                source: kandc_compliance::Error::Singular { size: 0 },
             });
         }
         let mut f = RIGID_FRONT;
