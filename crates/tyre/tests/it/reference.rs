@@ -1,12 +1,29 @@
 //! A second implementation of the PAC2002 steady-state equations, written out plainly from
-//! Pacejka (2012) §4.3.2 in the PAC2002 coefficient set, reading the coefficients with its
-//! own few-line key reader (both fixtures are in SI units), compared with the crate on a grid
-//! of load, camber, slip angle and slip ratio.
+//! Pacejka (2012) §4.3.2 in the PAC2002 coefficient set with the standard library's `tan`,
+//! `sin`, `cos`, `atan` and `exp`, reading the coefficients with its own few-line key reader
+//! (every file here is in SI units), compared with the crate on a coarse grid reaching the
+//! far ends of the slips and on a dense grid of the working range, for every shipped `.tir`
+//! and the reference vehicle's inline tyre.
 
 use std::collections::HashMap;
 use std::f64::consts::PI;
 
-use crate::{fixtures, input, parse};
+use crate::{GENERIC, SEDAN, fixtures, input, parse};
+
+/// The copy of the Sedan file beside the Chrono vehicle files.
+const CHRONO_SEDAN: &str = include_str!("../../../../fixtures/chrono/Sedan_Pac02Tire.tir");
+
+/// The reference vehicle's inline tyre as a property file: the lateral coefficients of the
+/// `[tyres]` table of `fixtures/vehicles/sedan.toml` (`FNOMIN`, `PKY1`, `PKY2`, `PCY1`,
+/// `PDY1`, `PEY1`, `UNLOADED_RADIUS`) and the longitudinal curve the vehicle crate completes
+/// it with (`PCX1` … `PKX3` of the Sedan file); no shifts, no camber, no combined-slip or
+/// aligning-torque terms, no validity ranges. `LONGVL` plays no part (no `QSY*`).
+const INLINE_SEDAN: &str = "[MODEL]\nPROPERTY_FILE_FORMAT = 'PAC2002'\nLONGVL = 1\n\
+    [DIMENSION]\nUNLOADED_RADIUS = 0.344\n[VERTICAL]\nFNOMIN = 4850\n\
+    [LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6411\nPDX1 = 1.1739\nPDX2 = -0.16395\n\
+    PEX1 = 0.46403\nPEX2 = 0.25022\nPEX3 = 0.067842\nPKX1 = 22.303\nPKX2 = 0.48896\n\
+    PKX3 = 0.21253\n[LATERAL_COEFFICIENTS]\nPCY1 = 1.3507\nPDY1 = 1.0489\nPEY1 = -1.0\n\
+    PKY1 = -21.92\nPKY2 = 2.0012\n";
 
 /// `KEY = number` lines of a `.tir` file (comments after `$` or `!`), upper-case keys.
 fn keys(text: &str) -> HashMap<String, f64> {
@@ -46,7 +63,7 @@ fn pac2002(m: &HashMap<String, f64>, fz: f64, k: f64, a: f64, g: f64, vx: f64) -
     let gamma = g.sin();
     let cos_a = a.cos();
 
-    // Pure longitudinal slip.
+    // Pure longitudinal slip (4.E9)-(4.E18); (4.E1)-(4.E4) above.
     let gx = gamma * l("LGAX");
     let shx = (p("PHX1") + p("PHX2") * dfz) * l("LHX");
     let kx = k + shx;
@@ -62,7 +79,7 @@ fn pac2002(m: &HashMap<String, f64>, fz: f64, k: f64, a: f64, g: f64, vx: f64) -
     let svx = fz * (p("PVX1") + p("PVX2") * dfz) * l("LVX") * l("LMUX");
     let fx0 = dx * (cx * (bx * kx - ex * (bx * kx - (bx * kx).atan())).atan()).sin() + svx;
 
-    // Pure lateral slip.
+    // Pure lateral slip (4.E19)-(4.E29).
     let gy = gamma * l("LGAY");
     let kya = p("PKY1")
         * fz0p
@@ -84,7 +101,7 @@ fn pac2002(m: &HashMap<String, f64>, fz: f64, k: f64, a: f64, g: f64, vx: f64) -
     let by = kya / (cy * dy);
     let fy0 = dy * (cy * (by * ay - ey * (by * ay - (by * ay).atan())).atan()).sin() + svy;
 
-    // Combined slip, Fx.
+    // Combined slip, Fx (4.E50)-(4.E57).
     let bxa = p("RBX1") * (p("RBX2") * k).atan().cos() * l("LXAL");
     let cxa = p("RCX1");
     let exa = (p("REX1") + p("REX2") * dfz).min(1.0);
@@ -94,7 +111,7 @@ fn pac2002(m: &HashMap<String, f64>, fz: f64, k: f64, a: f64, g: f64, vx: f64) -
     let gxa = (cxa * (bxa * a_s - exa * (bxa * a_s - (bxa * a_s).atan())).atan()).cos() / gxa0;
     let fx = gxa * fx0;
 
-    // Combined slip, Fy.
+    // Combined slip, Fy (4.E58)-(4.E67).
     let byk = p("RBY1") * (p("RBY2") * (alpha - p("RBY3"))).atan().cos() * l("LYKA");
     let cyk = p("RCY1");
     let eyk = (p("REY1") + p("REY2") * dfz).min(1.0);
@@ -109,7 +126,7 @@ fn pac2002(m: &HashMap<String, f64>, fz: f64, k: f64, a: f64, g: f64, vx: f64) -
     let svyk = dvyk * (p("RVY5") * (p("RVY6") * k).atan()).sin() * l("LVYKA");
     let fy = gyk * fy0 + svyk;
 
-    // Aligning torque, combined slip.
+    // Aligning torque, combined slip (4.E31)-(4.E47), (4.E71)-(4.E78).
     let gz = gamma * l("LGAZ");
     let sht = p("QHZ1") + p("QHZ2") * dfz + (p("QHZ3") + p("QHZ4") * dfz) * gz;
     let at = alpha + sht;
@@ -140,7 +157,7 @@ fn pac2002(m: &HashMap<String, f64>, fz: f64, k: f64, a: f64, g: f64, vx: f64) -
         r0 * (p("SSZ1") + p("SSZ2") * fy / fz0p + (p("SSZ3") + p("SSZ4") * dfz) * gamma) * l("LS");
     let mz = -t * (fy - svyk) + mzr + s * fx;
 
-    // Overturning and rolling resistance moments.
+    // Overturning and rolling resistance moments (4.E69)-(4.E70).
     let mx = r0
         * fz
         * l("LMX")
@@ -164,6 +181,13 @@ fn pac2002(m: &HashMap<String, f64>, fz: f64, k: f64, a: f64, g: f64, vx: f64) -
     [fx, fy, mz, mx, my]
 }
 
+/// Relative 1e-12, with a floor of 1e-9 N (N·m) for values near zero: the two differ only
+/// by rounding (the crate's own arctangent, `ε` = 1e-12 N in three divisors, identities
+/// such as `sin(2 arctan u) = 2u/(1 + u²)`).
+fn tolerance(want: f64) -> f64 {
+    (1e-12 * want.abs()).max(1e-9)
+}
+
 #[test]
 fn the_crate_matches_a_plain_transcription_on_a_grid() {
     let names = ["Fx", "Fy", "Mz", "Mx", "My"];
@@ -183,8 +207,7 @@ fn the_crate_matches_a_plain_transcription_on_a_grid() {
                         let got = [f.fx_n, f.fy_n, f.mz_n_m, f.mx_n_m, f.my_n_m];
                         let want = pac2002(&m, fz, k, a, g, 16.6);
                         for i in 0..5 {
-                            // Relative 1e-9, with a floor of 1e-9 N (N·m) for values near zero.
-                            let tol = 1e-9 * want[i].abs().max(1.0);
+                            let tol = tolerance(want[i]);
                             assert!(
                                 (got[i] - want[i]).abs() <= tol,
                                 "{name} {} at Fz {fz} γ {g} α {a} κ {k}: {} vs {}",
@@ -200,4 +223,57 @@ fn the_crate_matches_a_plain_transcription_on_a_grid() {
         }
     }
     assert_eq!(compared, 2 * 3 * 3 * 6 * 6 * 5);
+}
+
+#[test]
+fn the_crate_matches_a_plain_transcription_on_a_dense_grid_of_the_working_range() {
+    // Fz from 0.3 to 1.8 Fz0 in steps of 0.25 Fz0, γ from -6° to 6° in steps of 2°, α from
+    // -20° to 20° in steps of 1°, κ from -0.5 to 0.5 in steps of 0.025: 82 369 points a tyre.
+    let names = ["Fx", "Fy", "Mz", "Mx", "My"];
+    let tyres = [
+        ("fixtures/tyres/Generic_Pac02Tire.tir", GENERIC),
+        ("fixtures/tyres/Sedan_Pac02Tire.tir", SEDAN),
+        ("fixtures/chrono/Sedan_Pac02Tire.tir", CHRONO_SEDAN),
+        ("the inline sedan tyre", INLINE_SEDAN),
+    ];
+    let mut compared = 0;
+    for (name, text) in tyres {
+        let m = keys(text);
+        let t = parse(text).tyre;
+        let fz0 = t.nominal_load_n;
+        for i_fz in 0..7 {
+            let fz = (0.3 + 0.25 * f64::from(i_fz)) * fz0;
+            for i_g in -3..=3 {
+                let g = (2.0 * f64::from(i_g)).to_radians();
+                for i_a in -20..=20 {
+                    let a = f64::from(i_a).to_radians();
+                    for i_k in -20..=20 {
+                        let k = 0.025 * f64::from(i_k);
+                        let e = t.evaluate(&input(fz, k, a, g)).unwrap();
+                        assert!(!e.clamped.any(), "{name}: the grid lies inside the ranges");
+                        let (planar, _) = t.evaluate_planar(&input(fz, k, a, g)).unwrap();
+                        let f = e.forces;
+                        assert_eq!(
+                            (planar.fx_n, planar.fy_n, planar.mz_n_m),
+                            (f.fx_n, f.fy_n, f.mz_n_m),
+                            "{name}: evaluate_planar is evaluate's Fx, Fy, Mz"
+                        );
+                        let got = [f.fx_n, f.fy_n, f.mz_n_m, f.mx_n_m, f.my_n_m];
+                        let want = pac2002(&m, fz, k, a, g, 16.6);
+                        for i in 0..5 {
+                            assert!(
+                                (got[i] - want[i]).abs() <= tolerance(want[i]),
+                                "{name} {} at Fz {fz} γ {g} α {a} κ {k}: {:.17e} vs {:.17e}",
+                                names[i],
+                                got[i],
+                                want[i]
+                            );
+                        }
+                        compared += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(compared, 4 * 7 * 7 * 41 * 41);
 }
