@@ -165,7 +165,11 @@ impl Pac2002 {
         let k_ratio = kxk / kya_p * kappa;
         let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
         let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
-        let t = dt * mf_arg(bt, ct, et, alpha_teq).cos() * cos_a; // (4.E73)
+        let t = if dt == 0.0 {
+            0.0 // (4.E73) with Dt = 0 (no trail coefficients): 0 whatever the cosine
+        } else {
+            dt * mf_arg(bt, ct, et, alpha_teq).cos() * cos_a // (4.E73)
+        };
         let mzr = dr * cos_atan(br * alpha_req) * cos_a; // (4.E75), Cr = 1
         let s = r0 * (p.ssz1 + p.ssz2 * fy / fz0p + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls; // (4.E76)
         let mz = -t * fy_prime + mzr + s * fx; // (4.E71)-(4.E72)
