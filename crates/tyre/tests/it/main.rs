@@ -1,6 +1,7 @@
 //! Integration tests of `kandc-tyre` on the two PAC2002 files of `fixtures/tyres/` (Project
-//! Chrono, BSD-3): parsing and its errors, closed-form limits of the Magic Formula, a second
-//! implementation of the equations written out plainly, and the relaxation state.
+//! Chrono, BSD-3; `reference` also on the copy in `fixtures/chrono/` and on the reference
+//! vehicle's inline tyre): parsing and its errors, closed-form limits of the Magic Formula, a
+//! second implementation of the equations written out plainly, and the relaxation state.
 
 // Reason: coefficients are copied from the files digit for digit, as written there; the mirror
 // and clamping identities compared exactly are exact (negation, the same input).
