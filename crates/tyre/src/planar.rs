@@ -75,9 +75,10 @@ impl Pac2002 {
         // (4.E1) scaled nominal load, (4.E2a) normalised load change.
         let fz0p = p.lfzo * fz0;
         let dfz = (fz - fz0p) / fz0p;
-        // (4.E3) α* = tan α (sgn Vcx = +1), (4.E4) γ* = sin γ, (4.E6) cos'α = Vcx/Vc = cos α.
-        let (sin_a, cos_a) = i.slip_angle_rad.sin_cos();
-        let alpha = sin_a / cos_a;
+        // (4.E3) α* = tan α (sgn Vcx = +1), (4.E4) γ* = sin γ, (4.E6) cos'α = Vcx/Vc = cos α,
+        // which is cos(arctan α*) = 1/√(1 + α*²) on |α| < π/2 (one call instead of sin_cos).
+        let alpha = i.slip_angle_rad.tan();
+        let cos_a = cos_atan(alpha);
         let gamma = i.camber_rad.sin();
 
         // Longitudinal force, pure slip (4.E9)-(4.E18); PAC2002: γx = γ* λγx in (4.E13).
