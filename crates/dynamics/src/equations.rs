@@ -57,6 +57,10 @@ use crate::state::{N_STATE, State, ix};
 const SLIP_SPEED_FLOOR_M_PER_S: f64 = 0.5;
 /// Smoothing rate of the brake torque's sign, rad/s.
 const BRAKE_SMOOTHING_RAD_PER_S: f64 = 0.1;
+/// Most steps of the compliance fixed point of the slips that do not lag.
+const COMPLIANCE_ITERATIONS: usize = 20;
+/// Largest change of a tyre load (N or N m) at which the compliance fixed point stops.
+const COMPLIANCE_TOLERANCE_N: f64 = 1e-6;
 
 /// What the tyres do.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -319,19 +323,67 @@ pub(crate) fn derivative(
         }
     }
     // Compliance deflections.
-    let deflections: [[f64; 4]; 4] = if !full {
-        [[0.0; 4]; 4]
-    } else if let Some(exact) = settings.exact.as_deref_mut() {
-        let travel = std::array::from_fn(|i| state.travel_m(i));
-        exact
-            .deflections(&travel, &loads)
-            .map_err(|message| DynamicsError::Compliance { time_s, message })?
-    } else {
-        std::array::from_fn(|i| {
-            let m = model.corners[i].compliance.at(state.travel_m(i));
-            std::array::from_fn(|r| (0..3).map(|k| m[r][k] * loads[i][k]).sum())
-        })
+    let mut deflect = |loads: &[[f64; 3]; 4]| -> Result<[[f64; 4]; 4], DynamicsError> {
+        if !full {
+            Ok([[0.0; 4]; 4])
+        } else if let Some(exact) = settings.exact.as_deref_mut() {
+            let travel = std::array::from_fn(|i| state.travel_m(i));
+            exact
+                .deflections(&travel, loads)
+                .map_err(|message| DynamicsError::Compliance { time_s, message })
+        } else {
+            Ok(std::array::from_fn(|i| {
+                let m = model.corners[i].compliance.at(state.travel_m(i));
+                std::array::from_fn(|r| (0..3).map(|k| m[r][k] * loads[i][k]).sum())
+            }))
+        }
     };
+    let mut deflections = deflect(&loads)?;
+    // A slip that does not lag sees the deflected wheel, whose deflection follows from the
+    // forces at that slip: the fixed point `F = F(α(C F))`. Solved per corner by secant steps
+    // on the lateral force (the load moved by `(g(F) − F)/(1 − c)` with `c` the secant slope of
+    // `g`, Steffensen's method; exact in two steps when the tyre and the compliance are
+    // linear), all three loads scaled alike. One plain step (`F = g(F)`) would leave the error
+    // `C s`, about 0.3 of a front axle's force (Pacejka 2012, §1.3, the compliance factor).
+    if full && pass.iter().any(|pp| !(pp.lag.0 && pp.lag.1)) {
+        let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
+        for _ in 0..COMPLIANCE_ITERATIONS {
+            let mut change = 0.0_f64;
+            for (i, c) in model.corners.iter().enumerate() {
+                let pp = &pass[i];
+                if pp.lag.0 && pp.lag.1 {
+                    continue;
+                }
+                let mut deflected = *pp;
+                deflected.delta += deflections[i][0];
+                deflected.lean += deflections[i][1];
+                let (alpha_k, kappa_k, gamma_t, vcx, h, l) =
+                    slips(&deflected, state.spin_rad_per_s(i));
+                let kappa = if pp.lag.0 { x[ix::KAPPA + i] } else { kappa_k };
+                let alpha = if pp.lag.1 { x[ix::ALPHA + i] } else { alpha_k };
+                let f =
+                    tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, vcx).map_err(tyre_err)?;
+                let fb = rt * (h * f.0 + l * f.1);
+                let g = [fb.x, fb.y, f.2];
+                let now = loads[i];
+                let slope = match previous[i] {
+                    Some((f_old, g_old)) if (now[1] - f_old).abs() > 1e-9 => {
+                        ((g[1] - g_old) / (now[1] - f_old)).clamp(-10.0, 0.9)
+                    }
+                    _ => 0.0,
+                };
+                previous[i] = Some((now[1], g[1]));
+                let next: [f64; 3] =
+                    std::array::from_fn(|k| now[k] + (g[k] - now[k]) / (1.0 - slope));
+                change = change.max((0..3).map(|k| (next[k] - now[k]).abs()).fold(0.0, f64::max));
+                loads[i] = next;
+            }
+            deflections = deflect(&loads)?;
+            if change <= COMPLIANCE_TOLERANCE_N {
+                break;
+            }
+        }
+    }
 
     // Pass 2: the deflected wheels, final forces, generalised forces.
     let mut mass = SMatrix::<f64, 10, 10>::zeros();
