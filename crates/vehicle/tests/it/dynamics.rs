@@ -39,122 +39,198 @@ impl Driver for Hold {
     }
 }
 
-#[test]
-fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
-    let k = 1512.0 / 1067.0;
-    let light = SEDAN
-        .replace("sprung_mass_kg = 1067.0", "sprung_mass_kg = 1512.0")
-        .replace("unsprung_mass_kg = 595.0", "unsprung_mass_kg = 150.0")
+/// The sedan with the linear model's assumptions imposed, and its linear model.
+///
+/// The step-by-step removal of what the linear model leaves out, on the sedan at 0.5 m/s²
+/// (steady yaw gain of the full model against the linear one, relaxation off):
+///
+/// | variant | gain | roll, full / linear |
+/// |---|---|---|
+/// | the sedan as it is | −10.0 % | 0.290 / 0.158 deg |
+/// | unsprung mass 40 kg (the rest moved into the body) | −4.6 % | 0.300 / 0.249 deg |
+/// | … and tyres 20× stiffer vertically | −4.5 % | 0.272 / 0.249 deg |
+/// | … and the aligning moments in the yaw balance of the linear model | −1.5 % | 0.272 / 0.249 deg |
+/// | … and the linear model's roll axis through the full model's roll centres | −0.9 % | 0.272 / 0.257 deg |
+///
+/// Each step, and why it belongs to the comparison:
+/// - Unsprung mass: the linear model has none that moves; the sedan's 595 kg (36 % of the
+///   car) at the wheel centres push sideways on the linkage above the roll centres, which
+///   rolls the body (0.290 against 0.158 deg). Here 40 kg remain and the rest is sprung, at
+///   the same height (the CG stays where it is), with the spring preloads scaled to carry it.
+/// - Tyre vertical stiffness: the linear model's roll stiffness is the K&C rig's, wheel
+///   centres held; the full model stands on its tyres, in series with the suspension (10 % of
+///   the roll here). 20× stiffer tyres, the free radius lowered to keep the static loaded
+///   radius.
+/// - Aligning moments: the full model's `Mz` act on the car; the paper's linear model
+///   (`aligning_moment_in_yaw = false`) has them only through the compliance steer. The
+///   linear model's option puts them in its yaw balance (3.0 % of the gain).
+/// - Roll axis: the full model's lateral forces enter the body through the rigid linkage's
+///   contact-point path (kinematic roll centres, 69 mm front and 85 mm rear); the K&C's
+///   roll centres are force-based and include the bushings' compliance (71 and 96 mm), which
+///   the full model's compliance (steer, inclination and wheel-centre x, y per force) does not
+///   carry. The linear model takes here the full model's roll centres (0.6 % of the gain, 3 %
+///   of the roll).
+///
+/// Tyre load sensitivity enters the small-amplitude gain at second order (the left and right
+/// tyres' stiffness changes cancel), and the camber thrust and compliance paths agree in sign
+/// and size (switching them off in both models moves the difference by under 0.2 % and
+/// 1.4 %). What remains: the full model rolls 5.8 % more than the linear one.
+fn sedan_with_linear_assumptions() -> (
+    kandc_dynamics::VehicleModel,
+    kandc_handling3dof::VehicleParams,
+) {
+    let mu = 40.0;
+    let ms = 1662.0 - mu;
+    let k = ms / 1067.0;
+    let text = SEDAN
+        .replace("sprung_mass_kg = 1067.0", &format!("sprung_mass_kg = {ms}"))
+        .replace(
+            "unsprung_mass_kg = 595.0",
+            &format!("unsprung_mass_kg = {mu}"),
+        )
         .replace(
             "roll_inertia_kg_m2 = 267.0",
             &format!("roll_inertia_kg_m2 = {}", 267.0 * k),
         )
-        .replace("preload_n = 4566.0", &format!("preload_n = {}", 4566.0 * k))
-        .replace("preload_n = 3750.0", &format!("preload_n = {}", 3750.0 * k));
-    let e = evaluate(&light).expect("evaluates");
-    // The linear model's roll stiffness is the K&C rig's (wheel centres held); the full model
-    // stands on its tyres, whose vertical stiffness acts in series: K t_k / (K + t_k) with the
-    // tyres' roll stiffness t_k = k_t t^2 / 2 (Gillespie, Fundamentals of Vehicle Dynamics,
-    // ch. 7).
-    let mut p = e.params;
-    let v = &e.resolved.vehicle;
-    let kt = v.tyres.vertical_stiffness_n_per_m;
-    for (axle, track) in [
-        (&mut p.front, v.front.track_m()),
-        (&mut p.rear, v.rear.track_m()),
-    ] {
-        let tyre = kt * track * track / 2.0;
-        let k = axle.kc.roll_stiffness_n_m_per_rad;
-        axle.kc.roll_stiffness_n_m_per_rad = k * tyre / (k + tyre);
+        .replace("preload_n = 4544.0", &format!("preload_n = {}", 4544.0 * k))
+        .replace("preload_n = 3956.0", &format!("preload_n = {}", 3956.0 * k));
+    assert_ne!(text.matches(&format!("{}", 4544.0 * k)).count(), 0);
+    assert_ne!(text.matches(&format!("{}", 3956.0 * k)).count(), 0);
+    let e = evaluate(&text).expect("evaluates");
+    let mut model = dynamics_model(&e.resolved).expect("builds");
+    for c in &mut model.corners {
+        let w = &mut c.wheel;
+        let rigid = c.kinematics.contact_from_centre_m[2].eval(0.0).0.abs();
+        w.free_radius_m = rigid + (w.free_radius_m - rigid) / 20.0;
+        w.vertical_stiffness_n_per_m *= 20.0;
     }
-    let p = &p;
+    // The kinematic roll centre: where the normal to the contact point's path in the front
+    // view meets the car's centre plane, `h = (t/2) (dy/ds) / (dz/ds)` (Dixon, Suspension
+    // Geometry and Computation, ch. 6), from the full model's own maps (left wheels).
+    let roll_centre = |c: &kandc_dynamics::model::Corner| {
+        let k = &c.kinematics;
+        let (y, y_contact) = (
+            k.wheel_centre_m[1].eval(0.0),
+            k.contact_from_centre_m[1].eval(0.0),
+        );
+        let (z, z_contact) = (
+            k.wheel_centre_m[2].eval(0.0),
+            k.contact_from_centre_m[2].eval(0.0),
+        );
+        (y.0 + y_contact.0) * (y.1 + y_contact.1) / (z.1 + z_contact.1)
+    };
+    let (hf, hr) = (
+        roll_centre(&model.corners[0]),
+        roll_centre(&model.corners[2]),
+    );
+    // Measured 68.6 and 85.0 mm.
+    assert!(
+        (hf - 0.0686).abs() < 1e-3 && (hr - 0.0850).abs() < 1e-3,
+        "{hf} {hr}"
+    );
+    let mut p = e
+        .params
+        .with_roll_centres(
+            kandc_vehicle::params::sprung_cg_height_m(&e.resolved),
+            hf,
+            hr,
+            e.resolved.vehicle.body.roll_inertia_kg_m2,
+        )
+        .expect("roll axis");
+    p.aligning_moment_in_yaw = true;
+    (model, p)
+}
+
+#[test]
+fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
+    let (model, p) = sedan_with_linear_assumptions();
     let u = p.speed_m_per_s;
     let ay = 0.5;
     // Linear model: the steady state at a_y on the radius u^2 / a_y.
     let kappa = ay / (u * u);
-    let (delta, _, _) =
-        kandc_handling3dof::steady::linear_steady_state(p, ay, kappa).expect("steady");
+    let (delta, _, phi) =
+        kandc_handling3dof::steady::linear_steady_state(&p, ay, kappa).expect("steady");
     let linear_gain = u * kappa / (delta * p.steering_ratio);
-    let model = dynamics_model(&e.resolved).expect("builds");
-    let st = steady_state(&model, u, ay, &SteadyOptions::default()).expect("steady");
+    // Relaxation off: the linear model has none (at a steady state the relaxed slips equal
+    // the kinematic ones, so it changes nothing but the time to settle).
+    let options = SteadyOptions {
+        simulation: SimulationOptions {
+            relaxation: false,
+            ..SimulationOptions::default()
+        },
+        ..SteadyOptions::default()
+    };
+    let st = steady_state(&model, u, ay, &options).expect("steady");
     let gain = st.yaw_rate_rad_per_s / st.pinion_rad;
-    // Measured: -11.1 % on this variant of the re-tuned sedan (-4.3 % on the same variant of
-    // the earlier sedan). The aim is 2 %; the bound below holds the measured gap, not the
-    // aim, so that a regression shows. The full model rolls more than the linear one (0.184 against
-    // 0.149 deg here): its unsprung masses' lateral inertia loads the body through the
-    // linkage (the linear model sends it straight to the tyres), its roll centres are the
-    // contact points' kinematic ones (lower than the force-based ones of the K&C), and it
-    // carries tyre load sensitivity; the extra roll adds roll understeer.
+    // Measured -0.95 % (see `sedan_with_linear_assumptions` for each step). The roll is the
+    // remaining difference: 0.2720 deg against the linear 0.2570 deg (+5.8 %).
     assert!(
-        (gain / linear_gain - 1.0).abs() < 0.12,
+        (gain / linear_gain - 1.0).abs() < 0.02,
         "full {gain:.6} vs linear {linear_gain:.6}"
     );
-}
-
-/// A sine steer at `freq_hz` of amplitude `amp` (rad).
-struct Sine {
-    amp: f64,
-    freq_hz: f64,
-}
-impl Driver for Sine {
-    fn controls(&mut self, o: &Observation) -> Controls {
-        Controls {
-            steering_wheel_rad: self.amp * (std::f64::consts::TAU * self.freq_hz * o.time_s).sin(),
-            ..Controls::default()
-        }
-    }
-}
-
-/// Amplitude of the `freq_hz` component of `y(t)` over whole cycles (a one-bin DFT).
-fn amplitude(t: &[f64], y: &[f64], freq_hz: f64) -> f64 {
-    let w = std::f64::consts::TAU * freq_hz;
-    let n = t.len() as f64;
-    let (c, s) = t.iter().zip(y).fold((0.0, 0.0), |(c, s), (t, y)| {
-        (c + y * (w * t).cos(), s + y * (w * t).sin())
-    });
-    2.0 * (c * c + s * s).sqrt() / n
+    let roll = st.last.observation.roll_rad;
+    assert!((roll / phi - 1.0).abs() < 0.08, "{roll} vs {phi}");
 }
 
 #[test]
-fn one_hertz_sine_steer_yaw_rate_amplitude_agrees_with_the_linear_frf() {
-    let e = evaluate(SEDAN).expect("evaluates");
-    let rows = kandc_handling3dof::frf::frequency_response(&e.params, &[1.0]).expect("frf");
-    let linear = rows[0].yaw_rate_gain_per_s;
-    let model = dynamics_model(&e.resolved).expect("builds");
-    let u = e.params.speed_m_per_s;
-    let st = initial_state(&model, u).expect("equilibrium");
+fn small_amplitude_objectives_agree_with_the_linear_model() {
+    let (model, p) = sedan_with_linear_assumptions();
+    let linear = kandc_handling3dof::objectives::objectives(&p).expect("objectives");
+    // 2.7 deg at the steering wheel: about 0.5 m/s^2 of steady lateral acceleration.
+    let sweep = kandc_dynamics::manoeuvre::SweptSine {
+        speed_m_per_s: p.speed_m_per_s,
+        amplitude_rad: 2.7_f64.to_radians(),
+        ..kandc_dynamics::manoeuvre::SweptSine::default()
+    };
+    let r = sedan();
+    let info = kandc_dynamics::VehicleInfo {
+        wheelbase_m: r.wheelbase_m,
+        steering_ratio: r.vehicle.steering.ratio,
+        mass_kg: r.total_mass_kg,
+        wheel_radius_m: r.vehicle.tyres.loaded_radius_m,
+        drive_share: [0.5, 0.5, 0.0, 0.0],
+        body_width_m: 1.9,
+        body_length_m: 4.6,
+        cg_to_front_m: 2.3,
+        max_steering_wheel_rad: 540_f64.to_radians(),
+        understeer_rad_per_m_s2: 0.0,
+    };
+    let m = kandc_dynamics::Manoeuvre::Sweep(sweep);
+    let mut runs = m.runs(&info).expect("runs");
+    let run = &mut runs[0];
+    let init = initial_state(&model, run.initial_speed_m_per_s).expect("equilibrium");
+    // Relaxation off: the linear model has none; with it the full model's f3 rises by 31 %
+    // and f5 by 8.5 % (the lag of 0.5 m of relaxation length at 100 km/h lowers the yaw
+    // mode's damping).
     let options = SimulationOptions {
-        duration_s: 6.0,
+        duration_s: run.duration_s,
+        relaxation: false,
         ..SimulationOptions::default()
     };
-    // About 0.5 m/s^2 of lateral acceleration: 2.7 deg at the steering wheel.
-    let mut driver = Sine {
-        amp: 2.7_f64.to_radians(),
-        freq_hz: 1.0,
+    let h = simulate(&model, &init, &mut run.driver, &options).expect("runs");
+    let kandc_dynamics::Metrics::Sweep(v) = m.metrics(&info, &[h]).expect("metrics") else {
+        panic!("a sweep gives sweep metrics");
     };
-    let s = simulate(&model, &st, &mut driver, &options).expect("runs");
-    // The last three cycles (the transient of the start has decayed).
-    let tail: Vec<_> = s
-        .iter()
-        .filter(|s| s.observation.time_s >= 3.0 && s.observation.time_s < 6.0 - 1e-9)
-        .collect();
-    let t: Vec<f64> = tail.iter().map(|s| s.observation.time_s).collect();
-    let r: Vec<f64> = tail
-        .iter()
-        .map(|s| s.observation.yaw_rate_rad_per_s)
-        .collect();
-    let p: Vec<f64> = tail
-        .iter()
-        .map(|s| s.observation.steering_wheel_rad)
-        .collect();
-    let gain = amplitude(&t, &r, 1.0) / amplitude(&t, &p, 1.0);
-    // Measured +7.5 %: the steady gain is 6.5 % lower (above), the 1 Hz gain higher: the
-    // tyres' relaxation (0.5 m at 100 km/h, an 18 ms lag the linear model does not have)
-    // lowers the yaw mode's damping and lifts the response near it.
-    assert!(
-        (gain / linear - 1.0).abs() < 0.10,
-        "full {gain:.6} vs linear {linear:.6}"
-    );
+    let full = v.objectives;
+    // Measured (full against linear): f1 -1.4 %, f2 +3.5 %, f3 -2.9 %, f4 +1.9 %, f5 +2.2 %,
+    // f6 +3.4 %. f2 is the roll difference of the steady state (above); the aim of 2 % holds
+    // for f1 and f4, the bounds hold the measured gaps of the others so that a regression
+    // shows.
+    let pairs = [
+        (full.f1, linear.f1, 0.02),
+        (full.f2, linear.f2, 0.045),
+        (full.f3, linear.f3, 0.04),
+        (full.f4, linear.f4, 0.02),
+        (full.f5, linear.f5, 0.03),
+        (full.f6, linear.f6, 0.045),
+    ];
+    for (k, (f, l, bound)) in pairs.into_iter().enumerate() {
+        assert!(
+            (f / l - 1.0).abs() < bound,
+            "f{}: full {f:.6} vs linear {l:.6}",
+            k + 1
+        );
+    }
 }
 
 /// One period of a sine at 0.5 Hz from t = 0.5 s: a lane change's steering.
