@@ -43,7 +43,10 @@
 //! deflections `C(s) (Fx, Fy, Mz)`; the steer deflection turns the wheel (and so the
 //! kinematic slips the relaxation follows), the inclination deflection corrects the lateral
 //! force by the camber stiffness once (a first-order step of the fixed point, whose
-//! remainder is of order `(Kyγ Cγ)²` ≈ 1e-5 for a passenger car).
+//! remainder is of order `(Kyγ Cγ)²` ≈ 1e-5 for a passenger car). A slip that does not lag
+//! (relaxation off) sees the deflected wheel at once: deflection and forces are then solved
+//! together, by secant steps to a fixed point (one plain step would leave an error of the
+//! order of the compliance factor `C s`, 0.3 on the sedan's front axle).
 
 use kandc_tyre::{Pac2002, SlipInput};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
@@ -340,11 +343,12 @@ pub(crate) fn derivative(
     };
     let mut deflections = deflect(&loads)?;
     // A slip that does not lag sees the deflected wheel, whose deflection follows from the
-    // forces at that slip: the fixed point `F = F(α(C F))`. Solved per corner by secant steps
-    // on the lateral force (the load moved by `(g(F) − F)/(1 − c)` with `c` the secant slope of
-    // `g`, Steffensen's method; exact in two steps when the tyre and the compliance are
-    // linear), all three loads scaled alike. One plain step (`F = g(F)`) would leave the error
-    // `C s`, about 0.3 of a front axle's force (Pacejka 2012, §1.3, the compliance factor).
+    // forces at that slip: the fixed point `F = g(F)`. Solved per corner by the secant method
+    // on `F − g(F) = 0` in the lateral force (Burden & Faires, *Numerical Analysis*, §2.3):
+    // the loads moved by `(g(F) − F)/(1 − c)`, `c` the secant slope of `g`, all three loads
+    // alike; exact in two steps when tyre and compliance are linear. One plain step
+    // (`F = g(F)`) would leave an error of the order of the compliance factor `C s` (0.3 on the
+    // sedan's front axle).
     if full && pass.iter().any(|pp| !(pp.lag.0 && pp.lag.1)) {
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
         for _ in 0..COMPLIANCE_ITERATIONS {

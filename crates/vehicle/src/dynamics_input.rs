@@ -319,8 +319,29 @@ pub fn dynamics_model(r: &ResolvedVehicle) -> Result<VehicleModel, Error> {
             .map(|(c, s)| c + camber_slope * s)
             .collect();
         let spring_map = fit(&maps.travel, &maps.spring, "spring length")?;
-        let mr = spring_map.eval(0.0).1;
-        let parallel = (akc.wheel_rate_n_per_m - spring.rate_n_per_m * mr * mr).max(0.0);
+        let (_, mr) = spring_map.eval(0.0);
+        // The K&C wheel rate is the rig's whole tangent: the spring's `k L'²`, the bushings, and
+        // the geometric stiffness of the preloaded spring (`−P L''`) and of the support's static
+        // force on the contact point's curved path (`−F0 Pz''`). The model's own spring force
+        // `(P + k (L0 − L)) L'` and tyre force `Fz dPz/ds` give those two geometric terms again,
+        // so the parallel rate is what is left: `K_w − (k L'² − P L'' − F0 Pz'')`, with
+        // `F0 = P |L'| / Pz'` the load the spring carries at the contact point (Kane & Levinson
+        // 1985, ch. 6: the tangent of a generalised force `F dL/ds` is `dF/ds L' + F L''`).
+        let contact_z = fit(
+            &maps.travel,
+            &maps.wheel_centre[2]
+                .iter()
+                .zip(&maps.contact[2])
+                .map(|(w, c)| w + c)
+                .collect::<Vec<_>>(),
+            "contact point height",
+        )?;
+        let (_, pz1) = contact_z.eval(0.0);
+        let pz2 = contact_z.second_derivative(0.0);
+        let l2 = spring_map.second_derivative(0.0);
+        let carried = spring.preload_n * mr.abs() / pz1;
+        let own = spring.rate_n_per_m * mr * mr - spring.preload_n * l2 - carried * pz2;
+        let parallel = (akc.wheel_rate_n_per_m - own).max(0.0);
         let first = corners.len();
         for side in [Side::Left, Side::Right] {
             let m = if side == Side::Left { 1.0 } else { -1.0 };
