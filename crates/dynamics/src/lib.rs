@@ -59,15 +59,17 @@
 //!
 //! | effect | share of the gain | share of the roll |
 //! |---|---|---|
-//! | unsprung masses (595 kg of the sedan's 1662 kg): their lateral inertia acts at the wheel centres, above the roll centres, and rolls the body | 5.7 % | the full model rolls 0.284 deg, the linear 0.158 deg |
+//! | unsprung masses (595 kg of the sedan's 1662 kg): their lateral inertia acts at the wheel centres, above the roll centres, and rolls the body | 5.6 % | the full model rolls 0.286 deg, the linear 0.158 deg |
 //! | tyre vertical stiffness in series with the suspension (the linear roll stiffness is the rig's, wheel centres held) | 0.1 % | 10 % |
 //! | the aligning moments acting on the car (the paper's linear model has them only through the compliance steer) | 3.0 % | — |
 //! | roll axis: the lateral forces enter the body through the rigid linkage's contact paths (kinematic roll centres 69 / 85 mm), the linear model's roll centres are the K&C's force-based ones (71 / 96 mm) | 0.6 % | 3 % |
 //! | tyre load sensitivity | second order: the left and right tyres' changes cancel | — |
 //!
-//! With all four imposed the steady yaw gain agrees to 0.3 % and the roll to 2.2 %; from the
-//! swept sine f1 and f2 (the gains at 0.5 Hz) agree to 0.7 % and 0.3 %, the yaw peak f3, its
-//! frequency f4 and the delays f5, f6 to 4.4, 2.7, 2.6 and 5.4 %. Relaxation is a fifth
+//! With all four imposed the steady yaw gain agrees to 0.5 % and the roll to 3.3 % (the
+//! model's tyre loads act at the contact points, whose paths curve; the rig that gives the
+//! linear roll stiffness holds the wheel centres); from the swept sine f1 and f2 (the gains
+//! at 0.5 Hz) agree to 0.9 %, the yaw peak f3, its frequency f4 and the delays f5, f6 to 3.9,
+//! 2.4, 2.4 and 4.8 %. Relaxation is a fifth
 //! difference: the tyres' lag (0.5 m of relaxation length at 100 km/h) raises the yaw peak
 //! f3 by 34 % and the lag f5 by 6 %.
 //! With relaxation off, each wheel's compliance deflection and its tyre forces are solved

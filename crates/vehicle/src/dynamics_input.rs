@@ -299,9 +299,10 @@ pub fn dynamics_model(r: &ResolvedVehicle) -> Result<VehicleModel, Error> {
         // share of the wheel rate (in parallel with the spring), and the bushings' deflection
         // under the spring and bar forces in roll, which changes roll steer and roll camber.
         // Both enter as what the compliance crate computes for this axle (`AxleKc`): a
-        // parallel rate `K_w − k MR²` and linear corrections of the toe and camber maps' slopes
-        // so that `ε = toe' t/2` and `Γ = −camber' t/2 − 1` (left wheel, `z = ∓ φ t/2`) are
-        // the K&C roll steer and roll camber.
+        // parallel rate (`K_w` less what the model's own forces give, below) and linear
+        // corrections of the toe and camber maps' slopes so that `ε = toe' t/2` and
+        // `Γ = −camber' t/2 − 1` (left wheel, `z = ∓ φ t/2`) are the K&C roll steer and roll
+        // camber.
         let toe_map = fit(&maps.travel, &maps.toe, "toe")?;
         let camber_map = fit(&maps.travel, &maps.camber, "camber")?;
         let toe_slope = akc.roll_steer / half_track - toe_map.eval(0.0).1;
@@ -320,27 +321,17 @@ pub fn dynamics_model(r: &ResolvedVehicle) -> Result<VehicleModel, Error> {
             .collect();
         let spring_map = fit(&maps.travel, &maps.spring, "spring length")?;
         let (_, mr) = spring_map.eval(0.0);
-        // The K&C wheel rate is the rig's whole tangent: the spring's `k L'²`, the bushings, and
-        // the geometric stiffness of the preloaded spring (`−P L''`) and of the support's static
-        // force on the contact point's curved path (`−F0 Pz''`). The model's own spring force
-        // `(P + k (L0 − L)) L'` and tyre force `Fz dPz/ds` give those two geometric terms again,
-        // so the parallel rate is what is left: `K_w − (k L'² − P L'' − F0 Pz'')`, with
-        // `F0 = P |L'| / Pz'` the load the spring carries at the contact point (Kane & Levinson
-        // 1985, ch. 6: the tangent of a generalised force `F dL/ds` is `dF/ds L' + F L''`).
-        let contact_z = fit(
-            &maps.travel,
-            &maps.wheel_centre[2]
-                .iter()
-                .zip(&maps.contact[2])
-                .map(|(w, c)| w + c)
-                .collect::<Vec<_>>(),
-            "contact point height",
-        )?;
-        let (_, pz1) = contact_z.eval(0.0);
-        let pz2 = contact_z.second_derivative(0.0);
+        // The K&C wheel rate is the rig's whole tangent with the wheel centre held on its
+        // vertical support (the travel `s` is the wheel centre's height): the spring's `k L'²`,
+        // the bushings, and the geometric stiffness of the preloaded spring, `−P L''` (the
+        // tangent of a generalised force `F dL/ds` is `dF/ds L' + F L''`; Kane & Levinson
+        // 1985, ch. 6). The model's own spring force `(P + k (L0 − L)) L'` gives that last term
+        // again, so the parallel rate is what is left: `K_w − (k L'² − P L'')`. (The model's
+        // tyre load acts at the contact point, whose path curves, `Fz d²Pz/ds²`; the rig's
+        // support at the wheel centre has no such term: that is a real difference, not a
+        // double count.)
         let l2 = spring_map.second_derivative(0.0);
-        let carried = spring.preload_n * mr.abs() / pz1;
-        let own = spring.rate_n_per_m * mr * mr - spring.preload_n * l2 - carried * pz2;
+        let own = spring.rate_n_per_m * mr * mr - spring.preload_n * l2;
         let parallel = (akc.wheel_rate_n_per_m - own).max(0.0);
         let first = corners.len();
         for side in [Side::Left, Side::Right] {

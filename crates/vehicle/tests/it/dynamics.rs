@@ -46,16 +46,16 @@ impl Driver for Hold {
 ///
 /// | variant | gain | roll, full / linear |
 /// |---|---|---|
-/// | the sedan as it is | −9.7 % | 0.284 / 0.158 deg |
-/// | unsprung mass 40 kg (the rest moved into the body) | −4.0 % | 0.291 / 0.249 deg |
-/// | … and tyres 20× stiffer vertically | −3.9 % | 0.263 / 0.249 deg |
-/// | … and the aligning moments in the yaw balance of the linear model | −0.9 % | 0.263 / 0.249 deg |
-/// | … and the linear model's roll axis through the full model's roll centres | −0.3 % | 0.263 / 0.257 deg |
+/// | the sedan as it is | −9.8 % | 0.286 / 0.158 deg |
+/// | unsprung mass 40 kg (the rest moved into the body) | −4.2 % | 0.294 / 0.249 deg |
+/// | … and tyres 20× stiffer vertically | −4.1 % | 0.266 / 0.249 deg |
+/// | … and the aligning moments in the yaw balance of the linear model | −1.1 % | 0.266 / 0.249 deg |
+/// | … and the linear model's roll axis through the full model's roll centres | −0.5 % | 0.266 / 0.257 deg |
 ///
 /// Each step, and why it belongs to the comparison:
 /// - Unsprung mass: the linear model has none that moves; the sedan's 595 kg (36 % of the
 ///   car) at the wheel centres push sideways on the linkage above the roll centres, which
-///   rolls the body (0.284 against 0.158 deg). Here 40 kg remain and the rest is sprung, at
+///   rolls the body (0.286 against 0.158 deg). Here 40 kg remain and the rest is sprung, at
 ///   the same height (the CG stays where it is), with the spring preloads scaled to carry it.
 /// - Tyre vertical stiffness: the linear model's roll stiffness is the K&C rig's, wheel
 ///   centres held; the full model stands on its tyres, in series with the suspension (10 % of
@@ -74,7 +74,8 @@ impl Driver for Hold {
 /// Tyre load sensitivity enters the small-amplitude gain at second order (the left and right
 /// tyres' stiffness changes cancel), and the camber thrust and compliance paths agree in sign
 /// and size (switching them off in both models moves the difference by 0.1 % and 0.9 %).
-/// What remains: the full model rolls 2.2 % more than the linear one.
+/// What remains: the full model rolls 3.3 % more than the linear one (its tyre loads act at
+/// the contact points, whose paths curve, `Fz d²Pz/ds²`; the rig holds the wheel centres).
 fn sedan_with_linear_assumptions() -> (
     kandc_dynamics::VehicleModel,
     kandc_handling3dof::VehicleParams,
@@ -162,14 +163,14 @@ fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
     };
     let st = steady_state(&model, u, ay, &options).expect("steady");
     let gain = st.yaw_rate_rad_per_s / st.pinion_rad;
-    // Measured -0.30 % (see `sedan_with_linear_assumptions` for each step); roll 0.2626 deg
-    // against the linear 0.2570 deg (+2.2 %).
+    // Measured -0.50 % (see `sedan_with_linear_assumptions` for each step); roll 0.2655 deg
+    // against the linear 0.2570 deg (+3.3 %).
     assert!(
         (gain / linear_gain - 1.0).abs() < 0.02,
         "full {gain:.6} vs linear {linear_gain:.6}"
     );
     let roll = st.last.observation.roll_rad;
-    assert!((roll / phi - 1.0).abs() < 0.04, "{roll} vs {phi}");
+    assert!((roll / phi - 1.0).abs() < 0.05, "{roll} vs {phi}");
 }
 
 #[test]
@@ -212,8 +213,8 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
         panic!("a sweep gives sweep metrics");
     };
     let full = v.objectives;
-    // Measured (full against linear): f1 -0.7 %, f2 -0.3 %, f3 -4.4 %, f4 +2.7 %, f5 +2.6 %,
-    // f6 +5.4 %. The aim of 2 % holds for f1 and f2 (the gains at 0.5 Hz); the yaw peak, its
+    // Measured (full against linear): f1 -0.9 %, f2 +0.9 %, f3 -3.9 %, f4 +2.4 %, f5 +2.4 %,
+    // f6 +4.8 %. The aim of 2 % holds for f1 and f2 (the gains at 0.5 Hz); the yaw peak, its
     // frequency and the delays differ by more, not traced further here (the full model has
     // degrees of freedom the linear one lacks: wheel hop, heave, pitch, the pinion's inertia on
     // the column). The bounds
@@ -221,10 +222,10 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
     let pairs = [
         (full.f1, linear.f1, 0.02),
         (full.f2, linear.f2, 0.02),
-        (full.f3, linear.f3, 0.06),
+        (full.f3, linear.f3, 0.055),
         (full.f4, linear.f4, 0.04),
         (full.f5, linear.f5, 0.04),
-        (full.f6, linear.f6, 0.07),
+        (full.f6, linear.f6, 0.065),
     ];
     for (k, (f, l, bound)) in pairs.into_iter().enumerate() {
         assert!(
