@@ -19,6 +19,11 @@
 //! original vehicle in any objective, when there are such points (the paper compares "in
 //! order to ensure that the handling stability of the vehicle is optimized and improved"), and
 //! to the whole front otherwise; the normalisation is over the set the rule is applied to.
+//!
+//! [`choice_order_in`] ranks the whole front by the same rule, for a check that goes down the
+//! list until a design passes (the full-vehicle check, [`crate::constraints::full_vehicle`]):
+//! the points no worse than the original by their distance, then the others by theirs over
+//! the whole front; its first index is [`choose_solution_in`]'s.
 
 use serde::Serialize;
 
@@ -68,17 +73,36 @@ pub fn choose_solution_in(
     nearest_to_ideal_in(&subset, selection).map(|k| better[k])
 }
 
-/// Index (into `front`) of the point nearest to the ideal point (the rule in the module doc).
-/// `front` holds objectives in their own sense; `None` if it is empty.
+/// Every index of `front` in the order of the choice rule (module doc): the points no worse
+/// than `original` in the objectives of `selection` by their distance to the ideal point of
+/// that subset, then the others by their distance over the whole front; equal distances keep
+/// the front's order. Its first element is [`choose_solution_in`]'s choice.
 #[must_use]
-pub fn choose_nearest_to_ideal(front: &[[f64; N_OBJECTIVES]]) -> Option<usize> {
-    nearest_to_ideal_in(front, &ALL_OBJECTIVES)
+pub fn choice_order_in(
+    front: &[[f64; N_OBJECTIVES]],
+    original: &[f64; N_OBJECTIVES],
+    selection: &Selection,
+) -> Vec<usize> {
+    let (better, worse): (Vec<usize>, Vec<usize>) =
+        (0..front.len()).partition(|&k| no_worse_in(&front[k], original, selection));
+    let by_distance = |set: &[usize], over: &[[f64; N_OBJECTIVES]]| -> Vec<usize> {
+        let d = ideal_distances_in(over, selection);
+        let mut v: Vec<usize> = set.to_vec();
+        v.sort_by(|&a, &b| d[a].total_cmp(&d[b]).then(a.cmp(&b)));
+        v
+    };
+    let subset: Vec<[f64; N_OBJECTIVES]> = better.iter().map(|&k| front[k]).collect();
+    let mut order: Vec<usize> = by_distance(&(0..better.len()).collect::<Vec<_>>(), &subset)
+        .into_iter()
+        .map(|k| better[k])
+        .collect();
+    order.extend(by_distance(&worse, front));
+    order
 }
 
-/// [`choose_nearest_to_ideal`] over the objectives `selection` holds (the others do not
-/// count).
-#[must_use]
-pub fn nearest_to_ideal_in(front: &[[f64; N_OBJECTIVES]], selection: &Selection) -> Option<usize> {
+/// Squared normalised distance of every point of `front` to its ideal point (steps 1-3 of
+/// the module doc).
+fn ideal_distances_in(front: &[[f64; N_OBJECTIVES]], selection: &Selection) -> Vec<f64> {
     let signs: [f64; N_OBJECTIVES] =
         std::array::from_fn(|i| selection[i].map_or(0.0, kandc_moea::Sense::sign));
     let min_form = |f: &[f64; N_OBJECTIVES]| -> [f64; N_OBJECTIVES] {
@@ -93,20 +117,39 @@ pub fn nearest_to_ideal_in(front: &[[f64; N_OBJECTIVES]], selection: &Selection)
             hi[i] = hi[i].max(m[i]);
         }
     }
+    front
+        .iter()
+        .map(|f| {
+            let m = min_form(f);
+            (0..N_OBJECTIVES)
+                .map(|i| {
+                    let range = hi[i] - lo[i];
+                    let z = if range > 0.0 {
+                        (m[i] - lo[i]) / range
+                    } else {
+                        0.0
+                    };
+                    z * z
+                })
+                .sum()
+        })
+        .collect()
+}
+
+/// Index (into `front`) of the point nearest to the ideal point (the rule in the module doc).
+/// `front` holds objectives in their own sense; `None` if it is empty.
+#[must_use]
+pub fn choose_nearest_to_ideal(front: &[[f64; N_OBJECTIVES]]) -> Option<usize> {
+    nearest_to_ideal_in(front, &ALL_OBJECTIVES)
+}
+
+/// [`choose_nearest_to_ideal`] over the objectives `selection` holds (the others do not
+/// count).
+#[must_use]
+pub fn nearest_to_ideal_in(front: &[[f64; N_OBJECTIVES]], selection: &Selection) -> Option<usize> {
+    let d = ideal_distances_in(front, selection);
     let mut best: Option<(usize, f64)> = None;
-    for (k, f) in front.iter().enumerate() {
-        let m = min_form(f);
-        let d2: f64 = (0..N_OBJECTIVES)
-            .map(|i| {
-                let range = hi[i] - lo[i];
-                let z = if range > 0.0 {
-                    (m[i] - lo[i]) / range
-                } else {
-                    0.0
-                };
-                z * z
-            })
-            .sum();
+    for (k, &d2) in d.iter().enumerate() {
         if best.is_none_or(|(_, b)| d2 < b) {
             best = Some((k, d2));
         }
@@ -275,6 +318,24 @@ mod tests {
         // C (0.5, 0.04/0.24), D (0.25, 0.09/0.24): |z|^2 = 1, 1, 0.2778, 0.2031 -> D.
         let original = p(0.30, 0.90);
         assert_eq!(choose_solution(&front, &original), Some(3));
+    }
+
+    #[test]
+    fn choice_order_by_hand() {
+        let p = |f1: f64, f4: f64| [f1, 0.5, 4.0, f4, 0.2, 0.1];
+        // The front of the test above, original f1 0.45, f4 0.70: {C (2), D (3)} no worse,
+        // equal distances over {C, D}, so C then D; then A (0) and B (1) over the whole front:
+        // A z = (0, 1), B z = (1, 0), equal: A then B.
+        let front = [p(0.40, 0.60), p(0.48, 0.84), p(0.44, 0.80), p(0.42, 0.75)];
+        let order = choice_order_in(&front, &p(0.45, 0.70), &ALL_OBJECTIVES);
+        assert_eq!(order, vec![2, 3, 0, 1]);
+        // A very good original: the whole front by distance, |z|^2 = 1, 1, 0.2778, 0.2031.
+        let order = choice_order_in(&front, &p(0.30, 0.90), &ALL_OBJECTIVES);
+        assert_eq!(order, vec![3, 2, 0, 1]);
+        assert_eq!(
+            order[0],
+            choose_solution_in(&front, &p(0.30, 0.90), &ALL_OBJECTIVES).unwrap()
+        );
     }
 
     #[test]

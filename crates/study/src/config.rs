@@ -332,6 +332,7 @@ impl StudyConfig {
             ));
         }
         check_limits(&self.constraints)?;
+        self.constraints.full_vehicle.validate()?;
         Ok(StudySettings {
             optimisation,
             n_selected: v.n_selected,

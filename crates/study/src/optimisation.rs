@@ -12,12 +12,15 @@ use kandc_moea::{
 use serde::Serialize;
 
 use crate::choice::Comparison;
+use crate::constraints::full_vehicle::{
+    FullVehicleMode, FullVehicleValues, full_vehicle_constraints, measure,
+};
 use crate::constraints::{
     AxleModels, ConstraintReport, ConstraintSettings, InLoopChecks, evaluate_constraints,
 };
 use crate::error::StudyError;
 pub use crate::outcome::{ACTIVE_TOLERANCE, BOUND_TOLERANCE, ConstraintOutcome, VariableRow};
-use crate::outcome::{check_front, constraint_outcome};
+use crate::outcome::{FrontCheck, check_front, constraint_outcome};
 use crate::problem::{
     BushingProblem, DEFAULT_LOWER_BOUND, DEFAULT_MAX_COMPLIANCE_FACTOR, DEFAULT_UPPER_BOUND,
     InLoop, SENSES, Selection, compliance_factors,
@@ -426,10 +429,18 @@ pub fn optimise_space<M: KcModel + AxleModels>(
     let original = chain.objectives(&chain.design_scales())?;
     let kc_original = chain.model.coefficients(&chain.design_scales())?;
     let selection = settings.selection();
-    let in_loop = (constraints.in_loop != InLoopChecks::None).then(|| InLoop {
-        settings: constraints.clone(),
-        original: kc_original,
-    });
+    // The original car's full-vehicle values, once for the loop and the final front.
+    let fv = &constraints.full_vehicle;
+    let fv_reference = fv.enabled().then(|| measure(&chain.resolved, fv));
+    let fv_in_loop = fv.mode == FullVehicleMode::Loop;
+    let in_loop =
+        (constraints.in_loop != InLoopChecks::None || (fv_in_loop && fv.enabled())).then(|| {
+            InLoop {
+                settings: constraints.clone(),
+                original: kc_original,
+                full_vehicle: fv_reference.clone().filter(|_| fv_in_loop),
+            }
+        });
     let problem = BushingProblem::with_space(chain, space.clone(), original)
         .with_max_compliance_factor(settings.max_compliance_factor)
         .with_selection(selection)
@@ -475,7 +486,13 @@ pub fn optimise_space<M: KcModel + AxleModels>(
         max_compliance_factor: settings.max_compliance_factor,
         ..constraints.clone()
     };
-    let (checked, front, passing, chosen) = check_front(
+    let FrontCheck {
+        checked,
+        front,
+        passing,
+        chosen,
+        full_vehicle,
+    } = check_front(
         chain,
         space,
         constraints,
@@ -487,6 +504,7 @@ pub fn optimise_space<M: KcModel + AxleModels>(
             .iter()
             .map(|&i| (pop.x(i).to_vec(), full_of(pop.x(i), pop.objectives(i))))
             .collect::<Vec<_>>(),
+        fv_reference.as_ref(),
     );
     let chosen = chosen.ok_or(StudyError::NoFeasibleSolution {
         evaluations: outcome.evaluations,
@@ -508,6 +526,7 @@ pub fn optimise_space<M: KcModel + AxleModels>(
             generations_run: outcome.generation + 1,
             evaluations: outcome.evaluations,
             stopped_early: outcome.stop_reason == StopReason::Observer,
+            full_vehicle: full_vehicle.zip(fv_reference),
         },
     )
 }
@@ -544,6 +563,11 @@ struct Finished {
     generations_run: usize,
     evaluations: usize,
     stopped_early: bool,
+    /// The full-vehicle check's outcome and the original car's values.
+    full_vehicle: Option<(
+        crate::constraints::full_vehicle::FullVehicleOutcome,
+        FullVehicleValues,
+    )>,
 }
 
 /// The result of a finished run: the comparison, the compliance factors, the original's
@@ -567,6 +591,7 @@ fn finish<M: KcModel + AxleModels>(
         generations_run,
         evaluations,
         stopped_early,
+        full_vehicle,
     } = run;
     let var_ids = space.changed_ids(chain);
     let var_names = space.names(chain);
@@ -587,12 +612,21 @@ fn finish<M: KcModel + AxleModels>(
         &front[chosen].x,
     )
     .with_compliance_factors(compliance_factors.original, compliance_factors.chosen);
-    let original_report = evaluate_constraints(
+    let mut original_report = evaluate_constraints(
         chain,
         constraints,
         &kc_original,
         &space.candidate(chain, &design_x)?,
     );
+    let full_vehicle = full_vehicle.map(|(outcome, reference)| {
+        // The original against itself: its own values beside its limits.
+        original_report.values.extend(full_vehicle_constraints(
+            &reference,
+            &reference,
+            &constraints.full_vehicle,
+        ));
+        outcome
+    });
     let variables: Vec<VariableRow> = var_names
         .iter()
         .zip(space.bounds())
@@ -611,6 +645,7 @@ fn finish<M: KcModel + AxleModels>(
         checked[chosen].2.clone(),
         passing,
         variables,
+        full_vehicle,
     );
     Ok(OptimisationResult {
         settings: settings.clone(),

@@ -5,7 +5,10 @@ use serde::Serialize;
 
 use kandc_vehicle::{Chain, KcModel, N_OBJECTIVES};
 
-use crate::choice::choose_solution_in;
+use crate::choice::choice_order_in;
+use crate::constraints::full_vehicle::{
+    FullVehicleOutcome, FullVehicleValues, first_passing, full_vehicle_constraints, measure_scaled,
+};
 use crate::constraints::{AxleModels, ConstraintReport, ConstraintSettings, evaluate_constraints};
 use crate::optimisation::ParetoPoint;
 use crate::problem::Selection;
@@ -58,11 +61,15 @@ pub struct ConstraintOutcome {
     pub original: ConstraintReport,
     /// The chosen design's constraints.
     pub chosen: ConstraintReport,
-    /// Front points that pass every constraint.
+    /// Front points that pass every constraint checked on the whole front (the full-vehicle
+    /// check runs on the choice rule's order only: `full_vehicle`).
     pub feasible_points: usize,
     /// Whether the chosen design passes every constraint (false only when no front point
-    /// does; it is then the point of least violation).
+    /// does: it is then the point of least violation; or when none of the designs the
+    /// full-vehicle check went through passes it: it is then the choice rule's best).
     pub chosen_feasible: bool,
+    /// The full-vehicle check on the final front, when on.
+    pub full_vehicle: Option<FullVehicleOutcome>,
     /// The variables of the chosen design.
     pub variables: Vec<VariableRow>,
     /// Plain warnings: no feasible point, a variable on a bound, a constraint active or
@@ -70,11 +77,29 @@ pub struct ConstraintOutcome {
     pub warnings: Vec<String>,
 }
 
-/// The constraints of every front point `(x, f)`, the front, the indices of the points
-/// that pass, and the chosen point: [`crate::choice`] among those that pass, or the point of
-/// least violation when none does (`None` for an empty front).
+/// A run's final front with its constraints: every point's `(x, f, report)`, the front, the
+/// indices of the points that pass every constraint checked on the whole front, the chosen
+/// point and the full-vehicle check's outcome (when on).
+pub(crate) struct FrontCheck {
+    /// `(x, f, report)` of every front point; a point the full-vehicle check needed has its
+    /// full-vehicle constraints in its report.
+    pub checked: Vec<(Vec<f64>, [f64; N_OBJECTIVES], ConstraintReport)>,
+    /// The front.
+    pub front: Vec<ParetoPoint>,
+    /// The points that pass every constraint checked on the whole front.
+    pub passing: Vec<usize>,
+    /// The chosen point (`None` for an empty front).
+    pub chosen: Option<usize>,
+    /// The full-vehicle check, when on.
+    pub full_vehicle: Option<FullVehicleOutcome>,
+}
+
+/// The constraints of every front point `(x, f)` and the chosen point: the first, in the
+/// order of [`crate::choice`], of those that pass every constraint and the full-vehicle check
+/// (when `reference`, the original car's full-vehicle values, is given:
+/// [`crate::constraints::full_vehicle`]); the first in that order when none passes the
+/// full-vehicle check; the point of least violation when none passes the others.
 #[allow(clippy::too_many_arguments)] // Reason: the run's pieces, each used once.
-#[allow(clippy::type_complexity)] // Reason: a private tuple of the run's pieces.
 pub(crate) fn check_front<M: KcModel + AxleModels>(
     chain: &Chain<M>,
     space: &DesignSpace,
@@ -83,14 +108,10 @@ pub(crate) fn check_front<M: KcModel + AxleModels>(
     selection: Selection,
     original: &[f64; N_OBJECTIVES],
     points: &[(Vec<f64>, [f64; N_OBJECTIVES])],
-) -> (
-    Vec<(Vec<f64>, [f64; N_OBJECTIVES], ConstraintReport)>,
-    Vec<ParetoPoint>,
-    Vec<usize>,
-    Option<usize>,
-) {
+    reference: Option<&FullVehicleValues>,
+) -> FrontCheck {
     use rayon::prelude::*;
-    let checked: Vec<(Vec<f64>, [f64; N_OBJECTIVES], ConstraintReport)> = points
+    let mut checked: Vec<(Vec<f64>, [f64; N_OBJECTIVES], ConstraintReport)> = points
         .par_iter()
         .map(|(x, f)| {
             let report = match space.candidate(chain, x) {
@@ -102,6 +123,56 @@ pub(crate) fn check_front<M: KcModel + AxleModels>(
             (x.clone(), *f, report)
         })
         .collect();
+    let passing: Vec<usize> = (0..checked.len())
+        .filter(|&k| checked[k].2.feasible())
+        .collect();
+    // The order the choice goes down: the choice rule over the passing points, or the least
+    // violation alone when none passes.
+    let order: Vec<usize> = if passing.is_empty() {
+        (0..checked.len())
+            .min_by(|&a, &b| {
+                checked[a]
+                    .2
+                    .total_violation()
+                    .total_cmp(&checked[b].2.total_violation())
+            })
+            .into_iter()
+            .collect()
+    } else {
+        let fs: Vec<[f64; N_OBJECTIVES]> = passing.iter().map(|&k| checked[k].1).collect();
+        choice_order_in(&fs, original, &selection)
+            .into_iter()
+            .map(|k| passing[k])
+            .collect()
+    };
+    let checks = &constraints.full_vehicle;
+    let (chosen, full_vehicle) = match reference.filter(|_| checks.enabled() && !order.is_empty()) {
+        None => (order.first().copied(), None),
+        Some(reference) => {
+            let eval = |k: usize| match space.candidate(chain, &checked[k].0) {
+                Ok(c) => full_vehicle_constraints(
+                    &measure_scaled(&chain.resolved, chain.stiffnesses(), &c.scales, checks),
+                    reference,
+                    checks,
+                ),
+                Err(e) => vec![crate::constraints::ConstraintValue::missing(e.to_string())],
+            };
+            let (pos, mut done) = first_passing(&order, checks.max_checked, eval);
+            // What the choice needed, independent of the batch size.
+            done.truncate(pos.map_or(done.len(), |p| p + 1));
+            let n = done.len();
+            for (k, values) in done {
+                checked[k].2.values.extend(values);
+            }
+            let outcome = FullVehicleOutcome {
+                checks: checks.clone(),
+                checked: n,
+                candidates: if passing.is_empty() { 0 } else { order.len() },
+                passed: pos.is_some(),
+            };
+            (Some(order[pos.unwrap_or(0)]), Some(outcome))
+        }
+    };
     let front: Vec<ParetoPoint> = checked
         .iter()
         .map(|(x, f, r)| ParetoPoint {
@@ -111,14 +182,13 @@ pub(crate) fn check_front<M: KcModel + AxleModels>(
             violation: r.total_violation(),
         })
         .collect();
-    let passing: Vec<usize> = (0..front.len()).filter(|&k| front[k].feasible).collect();
-    let chosen = if passing.is_empty() {
-        (0..front.len()).min_by(|&a, &b| front[a].violation.total_cmp(&front[b].violation))
-    } else {
-        let fs: Vec<[f64; N_OBJECTIVES]> = passing.iter().map(|&k| front[k].f).collect();
-        choose_solution_in(&fs, original, &selection).map(|k| passing[k])
-    };
-    (checked, front, passing, chosen)
+    FrontCheck {
+        checked,
+        front,
+        passing,
+        chosen,
+        full_vehicle,
+    }
 }
 
 /// The constraint outcome with its warnings (no feasible point, a variable on a bound, a
@@ -129,12 +199,20 @@ pub(crate) fn constraint_outcome(
     chosen: ConstraintReport,
     feasible_points: usize,
     variables: Vec<VariableRow>,
+    full_vehicle: Option<FullVehicleOutcome>,
 ) -> ConstraintOutcome {
     let mut warnings = Vec::new();
     let chosen_feasible = chosen.feasible();
-    if !chosen_feasible {
+    if let Some(w) = full_vehicle
+        .as_ref()
+        .filter(|fv| !fv.passed && fv.candidates > 0)
+        .map(full_vehicle_failure)
+    {
+        warnings.push(w);
+    } else if !chosen_feasible {
         warnings.push(format!(
-            "no design of the final front passes every constraint; the chosen design is the              one of least violation ({}) and violates {} of them",
+            "no design of the final front passes every constraint; the chosen design is the \
+             one of least violation ({}) and violates {} of them",
             kandc_vehicle::Num(chosen.total_violation()),
             chosen.violated().count()
         ));
@@ -184,7 +262,39 @@ pub(crate) fn constraint_outcome(
         chosen,
         feasible_points,
         chosen_feasible,
+        full_vehicle,
         variables,
         warnings,
+    }
+}
+
+/// The warning of a full-vehicle check that no design passed.
+fn full_vehicle_failure(fv: &FullVehicleOutcome) -> String {
+    format!(
+        "the chosen design FAILS the full-vehicle check: none of the {} designs checked in the \
+         choice order (of {} passing every other constraint) does the constant radius and the \
+         lane change as well as the original car; the chosen design is the choice rule's best \
+         and is shown with its full-vehicle violations",
+        fv.checked, fv.candidates
+    )
+}
+
+impl ConstraintOutcome {
+    /// One line for the user when the chosen design fails the full-vehicle check (`None`
+    /// when it passes or the check is off).
+    #[must_use]
+    pub fn full_vehicle_note(&self) -> Option<String> {
+        self.full_vehicle
+            .as_ref()
+            .filter(|fv| !fv.passed)
+            .map(|fv| {
+                if fv.candidates > 0 {
+                    format!("warning: {}", full_vehicle_failure(fv))
+                } else {
+                    "warning: no design of the final front passes every constraint, and the \
+                     chosen one (of least violation) fails the full-vehicle check too"
+                        .to_owned()
+                }
+            })
     }
 }

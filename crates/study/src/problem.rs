@@ -58,7 +58,9 @@
 //! ours, not the paper's (the paper bounds the scale factors only); `A_max = inf` turns it off.
 //!
 //! `g_2` (only when the engineering constraints are checked in the loop, [`InLoop`]) is the
-//! summed relative violation of [`crate::constraints`] at the candidate, 0 when all hold.
+//! summed relative violation of [`crate::constraints`] at the candidate, 0 when all hold; in
+//! the full-vehicle loop mode it includes the full-vehicle constraints (two manoeuvres in the
+//! non-linear model per evaluation).
 
 use kandc_handling3dof::{AxleParams, VehicleParams};
 use kandc_moea::{Problem, Sense};
@@ -125,6 +127,9 @@ pub struct InLoop {
     pub settings: crate::constraints::ConstraintSettings,
     /// The original vehicle's K&C.
     pub original: kandc_kinematics::VehicleKc,
+    /// The original car's full-vehicle values when the full-vehicle constraints are checked
+    /// in the loop ([`crate::constraints::full_vehicle::FullVehicleMode::Loop`]).
+    pub full_vehicle: Option<crate::constraints::full_vehicle::FullVehicleValues>,
 }
 
 /// The bushing optimisation problem of one chain.
@@ -238,13 +243,31 @@ impl<'a, M: KcModel + AxleModels> BushingProblem<'a, M> {
             max_compliance_factor: f64::INFINITY,
             ..l.settings.clone()
         };
-        let report = crate::constraints::evaluate_some(
-            self.chain,
-            &settings,
-            &l.original,
-            &c,
-            l.settings.in_loop == crate::constraints::InLoopChecks::All,
-        );
+        let mut report = if l.settings.in_loop == crate::constraints::InLoopChecks::None {
+            crate::constraints::ConstraintReport { values: Vec::new() }
+        } else {
+            crate::constraints::evaluate_some(
+                self.chain,
+                &settings,
+                &l.original,
+                &c,
+                l.settings.in_loop == crate::constraints::InLoopChecks::All,
+            )
+        };
+        if let Some(reference) = &l.full_vehicle {
+            use crate::constraints::full_vehicle::{full_vehicle_constraints, measure_scaled};
+            let fv = &l.settings.full_vehicle;
+            report.values.extend(full_vehicle_constraints(
+                &measure_scaled(
+                    &self.chain.resolved,
+                    self.chain.stiffnesses(),
+                    &c.scales,
+                    fv,
+                ),
+                reference,
+                fv,
+            ));
+        }
         Ok(report.total_violation().min(FAILED_VIOLATION / 2.0))
     }
 }

@@ -41,6 +41,39 @@ pub fn constraints_html(r: &StudyResult) -> String {
             "<strong>does not pass every constraint</strong>"
         }
     );
+    if let Some(fv) = &c.full_vehicle {
+        let _ = writeln!(
+            h,
+            "<p>Full-vehicle check (ISO 4138 constant radius: maximum lateral acceleration at \
+             least {} of the original's{}; ISO 3888-2 lane change: no more cones struck than \
+             the original{}, passed if it passed), {}: {} of the {} designs passing every other \
+             constraint checked in the choice order; the chosen design {}.</p>",
+            format_number(1.0 - fv.checks.lat_acc_tolerance),
+            if fv.checks.min_lat_acc_g > 0.0 {
+                format!(" and {} g", format_number(fv.checks.min_lat_acc_g))
+            } else {
+                String::new()
+            },
+            if fv.checks.extra_cone_strikes > 0 {
+                format!(" plus {}", fv.checks.extra_cone_strikes)
+            } else {
+                String::new()
+            },
+            match fv.checks.mode {
+                crate::constraints::full_vehicle::FullVehicleMode::Loop => {
+                    "inside the optimisation and on the final front"
+                }
+                _ => "on the final front",
+            },
+            fv.checked,
+            fv.candidates,
+            if fv.passed {
+                "passes it"
+            } else {
+                "<strong>FAILS the full-vehicle check</strong>"
+            }
+        );
+    }
     if c.warnings.is_empty() {
         h.push_str(
             "<p>No warnings: no variable on a bound, no constraint within 5 % of its limit.</p>\n",

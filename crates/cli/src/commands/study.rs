@@ -168,6 +168,9 @@ pub(crate) fn run(args: &Args) -> CmdResult {
     kandc_study::full_vehicle_set::attach(&mut result, ctx.chain(), &ctx.chain().resolved)
         .map_err(Failure::study)?;
     let o = &result.optimisation;
+    if let Some(note) = o.constraints.full_vehicle_note() {
+        eprintln!("{note}");
+    }
     if let Some(note) = o
         .compliance_factors
         .original_note(o.settings.max_compliance_factor)

@@ -22,6 +22,11 @@
 //!   allowed strain;
 //! - radial deflection `<=` a travel limit (mm).
 //!
+//! and, from the non-linear full-vehicle model ([`full_vehicle`]), no worse than the original:
+//!
+//! - maximum steady lateral acceleration on the ISO 4138 constant radius;
+//! - the ISO 3888-2 lane change (cones struck, passed).
+//!
 //! A constraint kind is one variant of [`ConstraintKind`]; a new kind (e.g. a full-vehicle
 //! manoeuvre check) adds a variant and its evaluation, and appears in every list, report
 //! and in-loop violation without further change.
@@ -33,6 +38,7 @@
 //! error of the study.
 
 mod bushes;
+pub mod full_vehicle;
 mod kc;
 
 use serde::{Deserialize, Serialize};
@@ -97,6 +103,8 @@ pub struct ConstraintSettings {
     pub max_radial_deflection_mm: f64,
     /// The design load cases.
     pub load_cases: LoadCaseSettings,
+    /// The full-vehicle checks ([`full_vehicle`]).
+    pub full_vehicle: full_vehicle::FullVehicleChecks,
 }
 
 impl Default for ConstraintSettings {
@@ -117,6 +125,7 @@ impl Default for ConstraintSettings {
             max_shear_strain: 1.0,
             max_radial_deflection_mm: 8.0,
             load_cases: LoadCaseSettings::default(),
+            full_vehicle: full_vehicle::FullVehicleChecks::default(),
         }
     }
 }
@@ -149,6 +158,10 @@ pub enum ConstraintKind {
     BushStrain,
     /// Radial deflection of a bush under the load cases.
     BushDeflection,
+    /// Maximum steady lateral acceleration of the full-vehicle model ([`full_vehicle`]).
+    FullVehicleLatAcc,
+    /// The full-vehicle model's lane change ([`full_vehicle`]).
+    FullVehicleLaneChange,
 }
 
 /// One constraint of one design: `value <= limit` (or `>=` when `upper` is false).
