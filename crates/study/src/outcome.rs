@@ -9,7 +9,9 @@ use crate::choice::choice_order_in;
 use crate::constraints::full_vehicle::{
     FullVehicleOutcome, FullVehicleValues, first_passing, full_vehicle_constraints, measure_scaled,
 };
-use crate::constraints::{AxleModels, ConstraintReport, ConstraintSettings, evaluate_constraints};
+use crate::constraints::{
+    AxleModels, ConstraintKind, ConstraintReport, ConstraintSettings, evaluate_constraints,
+};
 use crate::optimisation::ParetoPoint;
 use crate::problem::Selection;
 use crate::variables::DesignSpace;
@@ -238,7 +240,15 @@ pub(crate) fn constraint_outcome(
                 kandc_vehicle::Num(c.limit),
                 kandc_vehicle::Num(m)
             )),
-            (Some(value), Some(m)) if m <= ACTIVE_TOLERANCE * c.limit.abs() => {
+            // The full-vehicle limits are the original's own values: a design at them is
+            // as good as the original, not on an engineering limit.
+            (Some(value), Some(m))
+                if m <= ACTIVE_TOLERANCE * c.limit.abs()
+                    && !matches!(
+                        c.kind,
+                        ConstraintKind::FullVehicleLatAcc | ConstraintKind::FullVehicleLaneChange
+                    ) =>
+            {
                 warnings.push(format!(
                     "{} = {} {} sits on its limit {} (margin {})",
                     c.name,

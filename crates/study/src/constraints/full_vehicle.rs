@@ -10,7 +10,11 @@
 //!   resolution of the manoeuvre's end (the speed ramp's last valid samples), not a loss of
 //!   grip;
 //! - lane change: cones struck `<=` the original's (plus an allowed number), and passed
-//!   (no cone struck, the course's end reached) when the original passed.
+//!   (no cone struck, the course's end reached) when the original passed (that constraint
+//!   is left out when the original did not pass).
+//!
+//! A design at these limits is as good as the original, so the report warns of a violated
+//! full-vehicle constraint only, not of one at its limit.
 //!
 //! Both manoeuvres use the study's shortened settings ([`FullVehicleSettings::study`]). A car
 //! that cannot be built or whose run fails (the model diverges, the driver loses the car) has
@@ -25,7 +29,8 @@
 //! are simulated in batches of `rayon::current_num_threads()`, and the first passing in the
 //! order is taken whatever finished first, so the choice does not depend on the number of
 //! threads. [`FullVehicleMode::Loop`] adds the same checks to every evaluation of the
-//! optimisation (two manoeuvres, about 60 s of simulated time per evaluation: README).
+//! optimisation (two manoeuvres, about 60 s of simulated time, about 0.25 s of CPU per
+//! evaluation in a release build: README).
 
 use serde::{Deserialize, Serialize};
 
@@ -285,15 +290,17 @@ pub fn full_vehicle_constraints(
             cones.1,
             true,
         ));
-        out.push(ConstraintValue::new(
-            ConstraintKind::FullVehicleLaneChange,
-            "lane change passed (ISO 3888-2; 1 yes, 0 no; required when the original passed)"
-                .to_owned(),
-            "1",
-            passed.0,
-            passed.1,
-            false,
-        ));
+        // Passing is required only of a car whose original passed (or could not be run).
+        if passed.1 > 0.0 {
+            out.push(ConstraintValue::new(
+                ConstraintKind::FullVehicleLaneChange,
+                "lane change passed (ISO 3888-2; 1 yes, 0 no)".to_owned(),
+                "1",
+                passed.0,
+                passed.1,
+                false,
+            ));
+        }
     }
     out
 }

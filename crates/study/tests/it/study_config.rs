@@ -7,6 +7,7 @@
 use kandc_study::StudyError;
 use kandc_study::config::{DEFAULT_CONFIG_TOML, StudyConfig, VariableKind};
 use kandc_study::constraints::InLoopChecks;
+use kandc_study::constraints::full_vehicle::FullVehicleMode;
 use kandc_study::optimisation::{AlgorithmKind, ObjectiveSense};
 use kandc_study::study::StudySettings;
 
@@ -48,6 +49,12 @@ max_compliance_factor = 3.0
 max_shear_strain = 0.8
 [constraints.load_cases]
 braking_g = 1.0
+[constraints.full_vehicle]
+mode = "loop"
+lat_acc_tolerance = 0.02
+min_lat_acc_g = 0.7
+extra_cone_strikes = 1
+max_checked = 8
 "#;
     let c = StudyConfig::parse(text).expect("valid");
     assert_eq!(c.seed, 7);
@@ -56,6 +63,17 @@ braking_g = 1.0
     assert_eq!(c.objectives.f5, ObjectiveSense::Max);
     assert_eq!(c.constraints.in_loop, InLoopChecks::All);
     assert_eq!(c.constraints.load_cases.braking_g, 1.0);
+    let fv = &c.constraints.full_vehicle;
+    assert_eq!(fv.mode, FullVehicleMode::Loop);
+    assert_eq!(
+        (
+            fv.lat_acc_tolerance,
+            fv.min_lat_acc_g,
+            fv.extra_cone_strikes
+        ),
+        (0.02, 0.7, 1)
+    );
+    assert!(fv.max_lat_acc && fv.lane_change && fv.max_checked == 8);
     assert_eq!(c.variables.envelope[0].outer_radius_mm, Some([36.0, 46.0]));
     // Settings and back: the same file.
     let s = c.settings().expect("valid");
@@ -125,6 +143,30 @@ fn bad_files_name_the_field() {
         (
             "[constraints.load_cases]\nlateral_g = 1.0\n",
             "constraints.load_cases.lateral_g",
+        ),
+        (
+            "[constraints.full_vehicle]\nlat_acc_tolerance = -0.01\n",
+            "constraints.full_vehicle.lat_acc_tolerance",
+        ),
+        (
+            "[constraints.full_vehicle]\nlat_acc_tolerance = 1.0\n",
+            "constraints.full_vehicle.lat_acc_tolerance",
+        ),
+        (
+            "[constraints.full_vehicle]\nmin_lat_acc_g = -0.5\n",
+            "constraints.full_vehicle.min_lat_acc_g",
+        ),
+        (
+            "[constraints.full_vehicle]\nmax_checked = 0\n",
+            "constraints.full_vehicle.max_checked",
+        ),
+        (
+            "[constraints.full_vehicle]\nmode = \"always\"\n",
+            "constraints.full_vehicle.mode",
+        ),
+        (
+            "[constraints.full_vehicle]\nextra_cone_strikes = -1\n",
+            "constraints.full_vehicle.extra_cone_strikes",
         ),
     ] {
         assert_eq!(field_of(text), field, "{text:?}");
