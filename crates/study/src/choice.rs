@@ -86,7 +86,7 @@ pub fn choice_order_in(
     let (better, worse): (Vec<usize>, Vec<usize>) =
         (0..front.len()).partition(|&k| no_worse_in(&front[k], original, selection));
     let by_distance = |set: &[usize], over: &[[f64; N_OBJECTIVES]]| -> Vec<usize> {
-        let d = ideal_distances_in(over, selection);
+        let d = ideal_distances_in(over, *selection);
         let mut v: Vec<usize> = set.to_vec();
         v.sort_by(|&a, &b| d[a].total_cmp(&d[b]).then(a.cmp(&b)));
         v
@@ -102,7 +102,7 @@ pub fn choice_order_in(
 
 /// Squared normalised distance of every point of `front` to its ideal point (steps 1-3 of
 /// the module doc).
-fn ideal_distances_in(front: &[[f64; N_OBJECTIVES]], selection: &Selection) -> Vec<f64> {
+fn ideal_distances_in(front: &[[f64; N_OBJECTIVES]], selection: Selection) -> Vec<f64> {
     let signs: [f64; N_OBJECTIVES] =
         std::array::from_fn(|i| selection[i].map_or(0.0, kandc_moea::Sense::sign));
     let min_form = |f: &[f64; N_OBJECTIVES]| -> [f64; N_OBJECTIVES] {
@@ -147,7 +147,7 @@ pub fn choose_nearest_to_ideal(front: &[[f64; N_OBJECTIVES]]) -> Option<usize> {
 /// count).
 #[must_use]
 pub fn nearest_to_ideal_in(front: &[[f64; N_OBJECTIVES]], selection: &Selection) -> Option<usize> {
-    let d = ideal_distances_in(front, selection);
+    let d = ideal_distances_in(front, *selection);
     let mut best: Option<(usize, f64)> = None;
     for (k, &d2) in d.iter().enumerate() {
         if best.is_none_or(|(_, b)| d2 < b) {

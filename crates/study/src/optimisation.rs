@@ -429,18 +429,7 @@ pub fn optimise_space<M: KcModel + AxleModels>(
     let original = chain.objectives(&chain.design_scales())?;
     let kc_original = chain.model.coefficients(&chain.design_scales())?;
     let selection = settings.selection();
-    // The original car's full-vehicle values, once for the loop and the final front.
-    let fv = &constraints.full_vehicle;
-    let fv_reference = fv.enabled().then(|| measure(&chain.resolved, fv));
-    let fv_in_loop = fv.mode == FullVehicleMode::Loop;
-    let in_loop =
-        (constraints.in_loop != InLoopChecks::None || (fv_in_loop && fv.enabled())).then(|| {
-            InLoop {
-                settings: constraints.clone(),
-                original: kc_original,
-                full_vehicle: fv_reference.clone().filter(|_| fv_in_loop),
-            }
-        });
+    let (in_loop, fv_reference) = in_loop_checks(chain, constraints, &kc_original);
     let problem = BushingProblem::with_space(chain, space.clone(), original)
         .with_max_compliance_factor(settings.max_compliance_factor)
         .with_selection(selection)
@@ -529,6 +518,24 @@ pub fn optimise_space<M: KcModel + AxleModels>(
             full_vehicle: full_vehicle.zip(fv_reference),
         },
     )
+}
+
+/// The constraints checked inside the loop, if any, and the original car's full-vehicle
+/// values (computed once, for the loop and the final front) when that check is on.
+fn in_loop_checks<M>(
+    chain: &Chain<M>,
+    constraints: &ConstraintSettings,
+    kc_original: &kandc_kinematics::VehicleKc,
+) -> (Option<InLoop>, Option<FullVehicleValues>) {
+    let fv = &constraints.full_vehicle;
+    let reference = fv.enabled().then(|| measure(&chain.resolved, fv));
+    let fv_in_loop = fv.mode == FullVehicleMode::Loop && fv.enabled();
+    let in_loop = (constraints.in_loop != InLoopChecks::None || fv_in_loop).then(|| InLoop {
+        settings: constraints.clone(),
+        original: *kc_original,
+        full_vehicle: reference.clone().filter(|_| fv_in_loop),
+    });
+    (in_loop, reference)
 }
 
 /// The optimiser's configuration of `settings`.

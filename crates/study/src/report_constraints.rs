@@ -16,6 +16,41 @@ fn cell(v: Option<f64>) -> String {
     v.map_or_else(|| "–".to_owned(), format_number)
 }
 
+/// The paragraph on the full-vehicle check: its limits, where it ran, how many designs it
+/// went through and whether the chosen one passes.
+fn full_vehicle_paragraph(fv: &crate::constraints::full_vehicle::FullVehicleOutcome) -> String {
+    format!(
+        "<p>Full-vehicle check (ISO 4138 constant radius: maximum lateral acceleration at \
+         least {} of the original's{}; ISO 3888-2 lane change: no more cones struck than \
+         the original{}, passed if it passed), {}: {} of the {} designs passing every other \
+         constraint checked in the choice order; the chosen design {}.</p>",
+        format_number(1.0 - fv.checks.lat_acc_tolerance),
+        if fv.checks.min_lat_acc_g > 0.0 {
+            format!(" and {} g", format_number(fv.checks.min_lat_acc_g))
+        } else {
+            String::new()
+        },
+        if fv.checks.extra_cone_strikes > 0 {
+            format!(" plus {}", fv.checks.extra_cone_strikes)
+        } else {
+            String::new()
+        },
+        match fv.checks.mode {
+            crate::constraints::full_vehicle::FullVehicleMode::Loop => {
+                "inside the optimisation and on the final front"
+            }
+            _ => "on the final front",
+        },
+        fv.checked,
+        fv.candidates,
+        if fv.passed {
+            "passes it"
+        } else {
+            "<strong>FAILS the full-vehicle check</strong>"
+        }
+    )
+}
+
 /// The fragment (module doc), to be placed in the report's body.
 #[must_use]
 pub fn constraints_html(r: &StudyResult) -> String {
@@ -42,37 +77,7 @@ pub fn constraints_html(r: &StudyResult) -> String {
         }
     );
     if let Some(fv) = &c.full_vehicle {
-        let _ = writeln!(
-            h,
-            "<p>Full-vehicle check (ISO 4138 constant radius: maximum lateral acceleration at \
-             least {} of the original's{}; ISO 3888-2 lane change: no more cones struck than \
-             the original{}, passed if it passed), {}: {} of the {} designs passing every other \
-             constraint checked in the choice order; the chosen design {}.</p>",
-            format_number(1.0 - fv.checks.lat_acc_tolerance),
-            if fv.checks.min_lat_acc_g > 0.0 {
-                format!(" and {} g", format_number(fv.checks.min_lat_acc_g))
-            } else {
-                String::new()
-            },
-            if fv.checks.extra_cone_strikes > 0 {
-                format!(" plus {}", fv.checks.extra_cone_strikes)
-            } else {
-                String::new()
-            },
-            match fv.checks.mode {
-                crate::constraints::full_vehicle::FullVehicleMode::Loop => {
-                    "inside the optimisation and on the final front"
-                }
-                _ => "on the final front",
-            },
-            fv.checked,
-            fv.candidates,
-            if fv.passed {
-                "passes it"
-            } else {
-                "<strong>FAILS the full-vehicle check</strong>"
-            }
-        );
+        h.push_str(&full_vehicle_paragraph(fv));
     }
     if c.warnings.is_empty() {
         h.push_str(

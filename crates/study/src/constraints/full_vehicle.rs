@@ -170,7 +170,7 @@ pub fn measure(r: &ResolvedVehicle, checks: &FullVehicleChecks) -> FullVehicleVa
             let reason = format!("the full-vehicle model cannot be built: {}", message(&e));
             return FullVehicleValues {
                 max_lat_acc_m_per_s2: checks.max_lat_acc.then(|| Err(reason.clone())),
-                lane_change: checks.lane_change.then(|| Err(reason)),
+                lane_change: checks.lane_change.then_some(Err(reason)),
             };
         }
     };
@@ -222,7 +222,7 @@ pub fn measure_scaled(
             let reason = format!("the candidate car cannot be built: {}", message(&e));
             FullVehicleValues {
                 max_lat_acc_m_per_s2: checks.max_lat_acc.then(|| Err(reason.clone())),
-                lane_change: checks.lane_change.then(|| Err(reason)),
+                lane_change: checks.lane_change.then_some(Err(reason)),
             }
         }
     }
