@@ -150,3 +150,42 @@ fn an_original_that_cannot_be_run_leaves_no_limit_and_the_check_fails_with_its_r
     assert!(values[0].satisfied && !values[1].satisfied && !values[2].satisfied);
     assert!((values[1].margin.unwrap() + 1.0).abs() < 1e-12);
 }
+
+#[test]
+fn the_default_study_chooses_a_design_that_passes_the_full_vehicle_check() {
+    let r = crate::reference_ctx()
+        .study("fv")
+        .expect("the default study runs");
+    let c = &r.optimisation.constraints;
+    let fv = c.full_vehicle.as_ref().expect("on by default");
+    assert!(fv.passed && c.chosen_feasible);
+    // The choice needed `checked` designs, at most all those passing the other constraints.
+    assert!((1..=fv.candidates).contains(&fv.checked));
+    assert_eq!(fv.candidates, c.feasible_points);
+    let lat = |rep: &kandc_study::constraints::ConstraintReport| {
+        rep.values
+            .iter()
+            .find(|v| v.kind == ConstraintKind::FullVehicleLatAcc)
+            .cloned()
+            .expect("in the report")
+    };
+    let (o, ch) = (lat(&c.original), lat(&c.chosen));
+    // Both against the same limit, 99 % of the original's own value.
+    let ay0 = o.value.expect("the original runs");
+    assert!((o.limit - 0.99 * ay0).abs() < 1e-12 && (ch.limit - o.limit).abs() < 1e-12);
+    assert!(ch.value.expect("the chosen runs") >= 0.99 * ay0);
+    // The chosen design is the first in the choice order: with no full-vehicle failure before
+    // it, it is the choice rule's own pick among the passing points.
+    if fv.checked == 1 {
+        let passing: Vec<usize> = (0..r.optimisation.front.len())
+            .filter(|&k| r.optimisation.front[k].feasible)
+            .collect();
+        let fs: Vec<[f64; 6]> = passing.iter().map(|&k| r.optimisation.front[k].f).collect();
+        let first = choice_order_in(
+            &fs,
+            &r.optimisation.original,
+            &r.optimisation.settings.selection(),
+        )[0];
+        assert_eq!(passing[first], r.optimisation.chosen);
+    }
+}
