@@ -282,8 +282,8 @@ pub(crate) fn constraint_outcome(
 fn full_vehicle_failure(fv: &FullVehicleOutcome) -> String {
     format!(
         "the chosen design FAILS the full-vehicle check: none of the {} designs checked in the \
-         choice order (of {} passing every other constraint) does the constant radius and the \
-         lane change as well as the original car; the chosen design is the choice rule's best \
+         choice order (of {} passing every other constraint) meets the full-vehicle limits \
+         (constant radius and lane change no worse than the original car, and any floor); the chosen design is the choice rule's best \
          and is shown with its full-vehicle violations",
         fv.checked, fv.candidates
     )
