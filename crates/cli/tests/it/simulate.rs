@@ -136,12 +136,6 @@ fn every_manoeuvre(vehicle: Option<&Path>) {
         ("sine-dwell", &[], &["reference", "series"]),
     ];
     for (m, extra, names) in cases {
-        // Known failure, left open: on the sedan with its `.tir` tyres (whose PAC2002 offsets
-        // the inline tyre lacks) the slowly increasing steer that sets the sine with dwell's
-        // A stops with a fit error of its reference line; the embedded vehicle runs it.
-        if vehicle.is_some() && m == "sine-dwell" {
-            continue;
-        }
         let (h, metrics) = run(m, extra, vehicle);
         assert!(h.len() > 100, "{m}: {} rows", h.len());
         for n in names {

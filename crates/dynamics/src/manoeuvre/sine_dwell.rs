@@ -4,8 +4,9 @@
 //!
 //! - Slowly increasing steer (S7.6): coasting from 80 km/h, the steering-wheel angle ramps at
 //!   13.5 deg/s to 270 deg. `A` is the angle that gives 0.3 g, from a straight line fitted by
-//!   least squares to lateral acceleration against steering-wheel angle (our reading of the
-//!   regression the standards ask for: over the samples between 0.1 g and 0.375 g).
+//!   least squares to lateral acceleration against steering-wheel angle over the samples
+//!   between 0.1 g and 0.375 g of the rising ramp, both channels zeroed by their pre-steer
+//!   means (processing in [`crate::metrics::sis_metrics`]).
 //! - Sine with dwell (S7.9): coasting from 80 km/h, a 0.7 Hz sine whose second peak is held
 //!   for 500 ms ([`crate::driver::SteeringProfile::SineDwell`]), in two series, first steer
 //!   to the left and first steer to the right; amplitudes from 1.5 A in steps of 0.5 A up to

@@ -2,8 +2,17 @@
 //! per sine-with-dwell run the yaw-rate ratios and the lateral displacement, with the
 //! standard's pass criteria (definitions in [`crate::manoeuvre::sine_dwell`]).
 //!
-//! - `A`: the least-squares line of lateral acceleration against steering-wheel angle over
-//!   the samples with lateral acceleration in the fit range, solved for the reference level.
+//! - `A`: the least-squares line (slope and intercept) of lateral acceleration against
+//!   steering-wheel angle, solved for the reference level. Both channels are first zeroed
+//!   by their means over the straight running before the steer starts (FMVSS 126 S7.11 and
+//!   UN R140 annex 3 data processing: each channel is zeroed to remove its offset using
+//!   the data before the test input; here the offset is the car's own, e.g. a tyre's
+//!   ply-steer and conicity forces at zero slip). The fit takes the samples of the rising
+//!   ramp only: those with lateral acceleration in the fit range *before* it first reaches
+//!   the range's upper end. The regulation's slowly increasing steer is run only until about
+//!   0.5 g (FMVSS 126 S7.6.1) and regresses the data of that rise; what a car does after its
+//!   limit (a spin, a lateral acceleration falling back through the range at a large
+//!   steering angle) is not part of it and would turn the fitted slope negative.
 //! - Yaw-rate peak: the first local extremum of the yaw rate against the first steer's
 //!   direction after the steering changes sign (at half a period after the start).
 //! - Ratios: the yaw rate at COS + 1.0 s and COS + 1.75 s over that peak (positive while the
@@ -38,13 +47,49 @@ pub fn sis_metrics(
     check("slowly-increasing-steer", samples, 8)?;
     let sign = m.max_angle_rad.signum();
     let [lo, hi] = m.fit_range_g.map(|g| g * GRAVITY_M_PER_S2);
-    let fit = line_fit(samples.iter().filter_map(|s| {
-        let a = sign * s.observation.lat_acc_m_per_s2;
-        (a >= lo && a <= hi).then(|| (sign * s.observation.steering_wheel_rad.to_degrees(), a))
-    }));
-    let reached = samples
+    // Zeroing (module doc): the means over the samples before the steer starts.
+    let pre: Vec<&Sample> = samples
         .iter()
-        .map(|s| sign * s.observation.lat_acc_m_per_s2)
+        .filter(|s| s.observation.time_s < m.start_s)
+        .collect();
+    let (ay0, sw0) = if pre.is_empty() {
+        (0.0, 0.0)
+    } else {
+        let n = pre.len() as f64;
+        (
+            pre.iter()
+                .map(|s| s.observation.lat_acc_m_per_s2)
+                .sum::<f64>()
+                / n,
+            pre.iter()
+                .map(|s| s.observation.steering_wheel_rad)
+                .sum::<f64>()
+                / n,
+        )
+    };
+    let zeroed: Vec<(f64, f64)> = samples
+        .iter()
+        .map(|s| {
+            (
+                sign * (s.observation.steering_wheel_rad - sw0).to_degrees(),
+                sign * (s.observation.lat_acc_m_per_s2 - ay0),
+            )
+        })
+        .collect();
+    // The rise: up to the first sample at or above the fit range's upper end.
+    let rise = zeroed
+        .iter()
+        .position(|&(_, a)| a >= hi)
+        .map_or(zeroed.len(), |k| k + 1);
+    let fit = line_fit(
+        zeroed[..rise]
+            .iter()
+            .copied()
+            .filter(|&(_, a)| a >= lo && a <= hi),
+    );
+    let reached = zeroed
+        .iter()
+        .map(|&(_, a)| a)
         .fold(f64::NEG_INFINITY, f64::max);
     match fit {
         Some((c0, c1)) if c1 > 0.0 && reached >= hi => Ok(SisMetrics {

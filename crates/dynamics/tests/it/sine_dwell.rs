@@ -1,9 +1,9 @@
 //! Sine with dwell: the series of amplitudes against FMVSS 126 S7.9.4 written out by hand,
 //! and the metrics on a synthetic history with hand-computed values.
 
-use kandc_dynamics::manoeuvre::SineWithDwell;
 use kandc_dynamics::manoeuvre::sine_dwell::BOS_ANGLE_RAD;
-use kandc_dynamics::metrics::sine_dwell_metrics;
+use kandc_dynamics::manoeuvre::{SineWithDwell, SlowlyIncreasingSteer};
+use kandc_dynamics::metrics::{sine_dwell_metrics, sis_metrics};
 use kandc_dynamics::{Observation, Sample};
 
 #[test]
@@ -145,4 +145,73 @@ fn ratios_and_displacement_on_a_synthetic_history() {
     let wrong: Vec<Vec<Sample>> = series.iter().map(|_| mirror.clone()).collect();
     assert!(sine_dwell_metrics(&m, &wrong).is_err());
     assert!(sine_dwell_metrics(&m, &histories[..3]).is_err());
+}
+
+#[test]
+fn reference_angle_allows_for_offsets_and_ignores_what_follows_the_limit() {
+    // A car whose channels carry offsets at zero steer (a tyre's conicity): before the ramp
+    // (t < 0.5 s) a_y = 0.25 m/s^2 and a steering-wheel angle of 0.4 deg. From 0.5 s the
+    // wheel turns at 13.5 deg/s on top of its offset and a_y rises by 0.08 m/s^2 per deg of
+    // that turn up to 8 m/s^2 at 100 deg, then (past the car's limit) falls back by
+    // 0.2 m/s^2 per deg, through the fit range again at steering angles of 120-130 deg.
+    // Zeroed by the pre-steer means, the rise is a_y = 0.08 delta: A = 0.3 g / 0.08
+    // = 0.3 * 9.80665 / 0.08 = 36.775 deg. Without the zeroing the line would give
+    // (2.941995 - 0.25) / 0.08 + 0.4 = 34.05 deg; with the fall included, a slope far off.
+    let m = SlowlyIncreasingSteer::default();
+    let rate_deg = m.rate_rad_per_s.to_degrees();
+    let h: Vec<Sample> = (0..=12_000)
+        .map(|k| {
+            let t = f64::from(k) * 1e-3;
+            let turn = rate_deg * (t - m.start_s).max(0.0);
+            let ay = if turn <= 100.0 {
+                0.08 * turn
+            } else {
+                8.0 - 0.2 * (turn - 100.0)
+            };
+            Sample {
+                observation: Observation {
+                    time_s: t,
+                    speed_m_per_s: m.speed_m_per_s,
+                    lat_acc_m_per_s2: 0.25 + ay,
+                    steering_wheel_rad: (0.4 + turn).to_radians(),
+                    ..Observation::default()
+                },
+                ..Sample::default()
+            }
+        })
+        .collect();
+    let a = sis_metrics(&m, &h).unwrap();
+    let want = 0.3 * 9.806_65 / 0.08;
+    assert!(
+        (a.reference_amplitude_deg - want).abs() < 1e-6,
+        "{} vs {want}",
+        a.reference_amplitude_deg
+    );
+    assert!((a.lat_acc_gain_m_per_s2_per_deg - 0.08).abs() < 1e-9);
+    // The mirror image (a right-hand ramp, offsets of the other sign) gives the same A.
+    let mirror: Vec<Sample> = h
+        .iter()
+        .map(|s| {
+            let mut s = *s;
+            s.observation.lat_acc_m_per_s2 = -s.observation.lat_acc_m_per_s2;
+            s.observation.steering_wheel_rad = -s.observation.steering_wheel_rad;
+            s
+        })
+        .collect();
+    let right = SlowlyIncreasingSteer {
+        max_angle_rad: -m.max_angle_rad,
+        ..m
+    };
+    let b = sis_metrics(&right, &mirror).unwrap();
+    assert!((b.reference_amplitude_deg - want).abs() < 1e-6);
+    // A record that never reaches the fit range's top (0.375 g = 3.68 m/s^2) is an error.
+    let low: Vec<Sample> = h
+        .iter()
+        .map(|s| {
+            let mut s = *s;
+            s.observation.lat_acc_m_per_s2 = 0.3 * s.observation.lat_acc_m_per_s2;
+            s
+        })
+        .collect();
+    assert!(sis_metrics(&m, &low).is_err());
 }
