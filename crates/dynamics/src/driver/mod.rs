@@ -11,7 +11,7 @@ pub mod preview;
 pub mod speed;
 pub mod steering;
 
-pub use preview::{Path, PathFollower, PreviewGains, Release};
+pub use preview::{Neuromuscular, Path, PathFollower, PreviewGains, Release};
 pub use speed::{SpeedController, SpeedGains, SpeedPlan};
 pub use steering::SteeringProfile;
 

@@ -26,6 +26,13 @@
 //!    lies to the vehicle's left, [`Path::cross_track_m`]);
 //! 5. steering-wheel angle `i_s delta`, clamped to the lock.
 //!
+//! 6. optionally ([`PathFollower::with_arms`]) the driver's arms: the angle of step 5
+//!    through a first-order lag of time constant `tau` (the neuromuscular lag of the arms
+//!    and the steering wheel's inertia; `MacAdam` 1981 and the driver models after it use
+//!    0.1-0.2 s), discretised exactly over the control period (`y += (1 - e^{-dt/tau})
+//!    (x - y)`), and a rate limit (a human's largest steering-wheel rate, about 1000 deg/s
+//!    in emergency manoeuvres).
+//!
 //! On a circle of radius `R` with the vehicle on it and tangent, step 3 gives exactly
 //! `kappa = 1/R` whatever `l_p` (the chord geometry), so the law has no bias on the
 //! constant-radius test; the integral removes what the internal model misses (the
@@ -171,6 +178,41 @@ pub enum Release {
     },
 }
 
+/// The driver's arms between the steering law and the steering wheel (module doc, step 6).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Neuromuscular {
+    /// First-order lag time constant `tau`, s (0: none).
+    pub lag_s: f64,
+    /// Largest steering-wheel rate, rad/s.
+    pub max_rate_rad_per_s: f64,
+}
+
+impl Default for Neuromuscular {
+    /// `tau = 0.1 s`, 1000 deg/s.
+    fn default() -> Self {
+        Self {
+            lag_s: 0.1,
+            max_rate_rad_per_s: 1000_f64.to_radians(),
+        }
+    }
+}
+
+impl Neuromuscular {
+    /// The steering-wheel angle after one control period `dt_s` from `last_rad` towards
+    /// `wanted_rad` (module doc, step 6), rad.
+    #[must_use]
+    pub fn step(&self, last_rad: f64, wanted_rad: f64, dt_s: f64) -> f64 {
+        let w = if self.lag_s > 0.0 {
+            1.0 - (-dt_s / self.lag_s).exp()
+        } else {
+            1.0
+        };
+        let lagged = last_rad + w * (wanted_rad - last_rad);
+        let d = self.max_rate_rad_per_s * dt_s;
+        lagged.clamp(last_rad - d, last_rad + d)
+    }
+}
+
 /// The closed-loop driver: a preview path follower with a speed controller.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathFollower {
@@ -184,6 +226,9 @@ pub struct PathFollower {
     origin: Option<Observation>,
     integral_rad: f64,
     last_time_s: Option<f64>,
+    arms: Option<Neuromuscular>,
+    /// The steering-wheel angle last commanded, rad.
+    last_sw_rad: f64,
 }
 
 impl PathFollower {
@@ -208,7 +253,16 @@ impl PathFollower {
             origin: None,
             integral_rad: 0.0,
             last_time_s: None,
+            arms: None,
+            last_sw_rad: 0.0,
         }
+    }
+
+    /// The same driver steering through `arms` (module doc, step 6).
+    #[must_use]
+    pub fn with_arms(mut self, arms: Neuromuscular) -> Self {
+        self.arms = Some(arms);
+        self
     }
 
     /// Whether the throttle has been released.
@@ -240,7 +294,14 @@ impl Driver for PathFollower {
         let delta = (steer_length * kappa).atan() + self.integral_rad;
         let lock = self.vehicle.max_steering_wheel_rad;
         let wanted = self.vehicle.steering_ratio * delta;
-        let sw = wanted.clamp(-lock, lock);
+        let mut sw = wanted.clamp(-lock, lock);
+        if let Some(arms) = self.arms {
+            // The first sample starts from the angle the law asks (straight running: 0).
+            if dt > 0.0 {
+                sw = arms.step(self.last_sw_rad, sw, dt);
+            }
+        }
+        self.last_sw_rad = sw;
         match self.release {
             Release::Never => {}
             Release::FrontPasses { x_m } => {

@@ -7,14 +7,15 @@
 //! the cone's centre to the rectangle is below its base radius); each cone counts once.
 //! The run passes when no cone is struck and the centre of mass reaches the end of the
 //! track. Peaks are the largest magnitudes over the run; the steering-wheel rate is the
-//! central difference of the recorded angle.
+//! central difference of the recorded angle, and the steering effort its root mean square
+//! over the time on the track.
 
 use serde::{Deserialize, Serialize};
 
 use super::signal::check;
 use crate::controls::Sample;
 use crate::driver::preview::Pose;
-use crate::manoeuvre::lane_change::Cone;
+use crate::manoeuvre::lane_change::{Body, Cone};
 use crate::manoeuvre::{LaneChange, ManoeuvreError, VehicleInfo};
 
 /// The lane-change metrics (module doc).
@@ -32,6 +33,9 @@ pub struct LaneChangeMetrics {
     pub peak_steering_wheel_deg: f64,
     /// Largest steering-wheel rate magnitude, deg/s.
     pub peak_steering_wheel_rate_deg_per_s: f64,
+    /// Steering effort: the root mean square of the steering-wheel rate while the centre of
+    /// mass is on the track (entry gate to the end of lane 5), deg/s.
+    pub rms_steering_wheel_rate_deg_per_s: f64,
     /// Speed when the front of the body passes the track's end, m/s (`None`: not reached).
     pub exit_speed_m_per_s: Option<f64>,
     /// The centre of mass's path in the course frame, `(x, y)` per sample, m.
@@ -42,19 +46,6 @@ pub struct LaneChangeMetrics {
     pub struck: Vec<usize>,
 }
 
-/// Distance from point `(px, py)` to the body rectangle at pose `p`, m (0 inside).
-fn distance_to_body(v: &VehicleInfo, p: &Pose, px: f64, py: f64) -> f64 {
-    let (s, c) = p.yaw_rad.sin_cos();
-    let (dx, dy) = (px - p.x_m, py - p.y_m);
-    let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
-    let front = v.cg_to_front_m;
-    let rear = v.cg_to_front_m - v.body_length_m;
-    let half = 0.5 * v.body_width_m;
-    let ex = (rear - lx).max(lx - front).max(0.0);
-    let ey = (ly.abs() - half).max(0.0);
-    ex.hypot(ey)
-}
-
 /// The lane-change metrics of a recorded run of `m` with vehicle `v`.
 pub fn lane_change_metrics(
     m: &LaneChange,
@@ -63,11 +54,13 @@ pub fn lane_change_metrics(
 ) -> Result<LaneChangeMetrics, ManoeuvreError> {
     check("lane-change", samples, 3)?;
     let track = m.track(v)?;
+    let body = Body::of(v);
     let origin = samples[0].observation;
     let mut hit = vec![false; track.cones.len()];
     let mut path = Vec::with_capacity(samples.len());
     let mut exit_speed = None;
     let (mut pr, mut pa, mut psw, mut prate) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+    let (mut rate2, mut on_track) = (0.0_f64, 0.0_f64);
     for (k, s) in samples.iter().enumerate() {
         let o = &s.observation;
         let mut p = Pose::relative(&origin, o);
@@ -78,9 +71,8 @@ pub fn lane_change_metrics(
             if (cone.x_m - p.x_m).abs() > v.body_length_m + cone.radius_m {
                 continue;
             }
-            if distance_to_body(v, &p, cone.x_m, cone.y_m) < cone.radius_m
-                || (cone.radius_m == 0.0 && distance_to_body(v, &p, cone.x_m, cone.y_m) == 0.0)
-            {
+            let d = body.distance_m(p.x_m, p.y_m, p.yaw_rad, cone.x_m, cone.y_m);
+            if d < cone.radius_m || (cone.radius_m == 0.0 && d == 0.0) {
                 hit[i] = true;
             }
         }
@@ -95,6 +87,11 @@ pub fn lane_change_metrics(
             let b = &samples[k + 1].observation;
             let rate = (b.steering_wheel_rad - a.steering_wheel_rad) / (b.time_s - a.time_s);
             prate = prate.max(rate.abs());
+            if p.x_m >= 0.0 && p.x_m <= track.end_m() {
+                let dt = 0.5 * (b.time_s - a.time_s);
+                rate2 += rate * rate * dt;
+                on_track += dt;
+            }
         }
     }
     let struck: Vec<usize> = (0..hit.len()).filter(|&i| hit[i]).collect();
@@ -106,6 +103,11 @@ pub fn lane_change_metrics(
         peak_lat_acc_m_per_s2: pa,
         peak_steering_wheel_deg: psw.to_degrees(),
         peak_steering_wheel_rate_deg_per_s: prate.to_degrees(),
+        rms_steering_wheel_rate_deg_per_s: if on_track > 0.0 {
+            (rate2 / on_track).sqrt().to_degrees()
+        } else {
+            0.0
+        },
         exit_speed_m_per_s: exit_speed,
         path_m: path,
         cones: track.cones,

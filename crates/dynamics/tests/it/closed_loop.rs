@@ -44,45 +44,110 @@ fn step_steer_steady_values_match_the_linear_closed_form() {
 }
 
 #[test]
-fn lane_change_passes_at_80_kmh_with_a_linear_car() {
-    // Linear tyres (mu = 10: the tanh force is linear to 0.1 % below 1 g). The reference
-    // line shifts 3.3 m (3.515 - 2 x 0.1) in the 19.5 m from 2 m before lane 1's end to 4 m
-    // into lane 3: a quintic step's peak curvature 5.77 * 3.3 / 19.5^2 = 0.050 /m, i.e.
-    // 25 m/s^2 at 22.2 m/s (the driver cuts it a little). The car passes, well above 1 g.
-    let car = Car {
-        mu: 10.0,
-        ..Car::typical()
-    };
-    for kmh in [40_u32, 60, 80] {
+fn lane_change_line_clears_the_cones_and_its_curvature_follows_the_quintic() {
+    let car = Car::typical();
+    let info = car.info();
+    let m = LaneChange::default();
+    let track = m.track(&info).unwrap();
+    let plan = m.plan(&info).unwrap();
+    // The peak curvature of a quintic step 10 s^3 - 15 s^4 + 6 s^5 of height h over D is
+    // h / D^2 times the peak of 60 s - 180 s^2 + 120 s^3 on [0, 1], at s = (3 - sqrt 3)/6:
+    // 10 / sqrt 3 = 5.7735. Written here from the levels and windows of the plan.
+    let s = (3.0 - 3_f64.sqrt()) / 6.0;
+    let peak = 60.0 * s - 180.0 * s * s + 120.0 * s * s * s;
+    assert!((peak - 10.0 / 3_f64.sqrt()).abs() < 1e-12);
+    let k = (0..2)
+        .map(|i| {
+            let (xa, xb) = plan.windows_m[i];
+            peak * (plan.levels_m[i + 1] - plan.levels_m[i]).abs() / (xb - xa).powi(2)
+        })
+        .fold(0.0, f64::max);
+    assert!((plan.peak_curvature_per_m - k).abs() < 1e-12);
+    // The line lies in the lanes: in lane 1 at most (2.23 - 1.8) / 2 = 0.215 m off its
+    // centre, in lane 3 between 2.115 + 0.9 and 4.915 - 0.9 m, in lane 5 between
+    // -1.115 + 0.9 and 1.885 - 0.9 m.
+    let [y1, y3, y5] = plan.levels_m;
+    assert!(y1.abs() <= 0.215, "{y1}");
+    assert!((3.015..=4.015).contains(&y3), "{y3}");
+    assert!((-0.215..=0.985).contains(&y5), "{y5}");
+    assert!(
+        track.clearance_m(
+            &kandc_dynamics::manoeuvre::lane_change::Body::of(&info),
+            &plan
+        ) >= 0.05
+    );
+}
+
+#[test]
+fn lane_change_passed_slowly_and_failed_where_the_line_needs_more_than_mu_g() {
+    // The single-track car with mu = 1: its axles give at most mu g = 9.81 m/s^2. The line's
+    // lateral acceleration u^2 kappa is below 0.8 g at 50 km/h (13.9 m/s: 193 kappa) and
+    // above 1.2 g at 80 km/h (22.2 m/s: 494 kappa) for the line's peak curvature of
+    // 0.03-0.04 /m (checked here), so the car passes the first without a cone and cannot
+    // pass the second.
+    let car = Car::typical();
+    let plan = LaneChange::default().plan(&car.info()).unwrap();
+    let k = plan.peak_curvature_per_m;
+    assert!(k > 0.03 && k < 0.04, "{k}");
+    let run = |kmh: f64| {
         let m = LaneChange {
-            speed_m_per_s: f64::from(kmh) / 3.6,
+            speed_m_per_s: kmh / 3.6,
             ..LaneChange::default()
         };
         let Metrics::LaneChange(v) = metrics(&car, Manoeuvre::LaneChange(m)) else {
             panic!("lane change");
         };
-        assert!(
-            v.passed,
-            "{kmh} km/h: {} cones struck: {:?}",
-            v.cone_strikes, v.struck
-        );
-        assert!(v.exit_speed_m_per_s.is_some());
-        if kmh == 80 {
-            assert!(v.peak_lat_acc_m_per_s2 > 1.5 * G && v.peak_lat_acc_m_per_s2 < 2.5 * G);
-        }
-        // Coasting from the entry gate: the speed can only fall (tyre drag, no drive).
-        assert!(v.exit_speed_m_per_s.unwrap() < m.speed_m_per_s);
-    }
-    // With mu = 1 the same driver at 80 km/h runs out of grip (the line needs ~1.9 g) and
-    // strikes cones.
-    let Metrics::LaneChange(v) = metrics(
-        &Car::typical(),
-        Manoeuvre::LaneChange(LaneChange::default()),
-    ) else {
-        panic!("lane change");
+        v
     };
-    assert!(!v.passed && v.cone_strikes > 0);
-    assert!(v.peak_lat_acc_m_per_s2 <= G);
+    let slow = run(50.0);
+    assert!(
+        slow.passed,
+        "{} cones struck: {:?}",
+        slow.cone_strikes, slow.struck
+    );
+    // The line's peak u^2 kappa, the car a little above it (tracking), below mu g.
+    let want = (50.0_f64 / 3.6).powi(2) * k;
+    assert!(want < 0.8 * G);
+    assert!(
+        slow.peak_lat_acc_m_per_s2 > 0.8 * want && slow.peak_lat_acc_m_per_s2 < G,
+        "{} vs {want}",
+        slow.peak_lat_acc_m_per_s2
+    );
+    // Coasting from the entry gate: the speed can only fall.
+    assert!(slow.exit_speed_m_per_s.unwrap() < 50.0 / 3.6);
+    // The arms' limit holds.
+    assert!(slow.peak_steering_wheel_rate_deg_per_s <= 1000.0 + 1e-6);
+    for kmh in [80.0, 120.0] {
+        assert!((kmh / 3.6_f64).powi(2) * k > 1.2 * G);
+        let fast = run(kmh);
+        assert!(!fast.passed && fast.cone_strikes > 0, "{kmh} km/h");
+        assert!(fast.peak_lat_acc_m_per_s2 <= G * 1.001);
+    }
+}
+
+#[test]
+fn the_arms_lag_a_step_by_their_time_constant_and_limit_the_rate() {
+    use kandc_dynamics::driver::Neuromuscular;
+    // Lag alone (rate unlimited): after n periods dt of a unit step, 1 - e^{-n dt / tau}.
+    let arms = Neuromuscular {
+        lag_s: 0.1,
+        max_rate_rad_per_s: 1e9,
+    };
+    let (dt, mut y) = (0.01, 0.0);
+    for n in 1..=50 {
+        y = arms.step(y, 1.0, dt);
+        let want = 1.0 - (-f64::from(n) * dt / 0.1).exp();
+        assert!((y - want).abs() < 1e-12, "{n}: {y} vs {want}");
+    }
+    // A large step through the default arms (1000 deg/s): the first periods move by the
+    // limit, 1000 deg/s x 0.01 s = 10 deg each.
+    let arms = Neuromuscular::default();
+    let (mut y, target) = (0.0, 360_f64.to_radians());
+    for _ in 0..3 {
+        let next = arms.step(y, target, dt);
+        assert!(((next - y).to_degrees() - 10.0).abs() < 1e-9);
+        y = next;
+    }
 }
 
 #[test]
