@@ -209,7 +209,7 @@ fn reference_angle_allows_for_offsets_and_ignores_what_follows_the_limit() {
         .iter()
         .map(|s| {
             let mut s = *s;
-            s.observation.lat_acc_m_per_s2 = 0.3 * s.observation.lat_acc_m_per_s2;
+            s.observation.lat_acc_m_per_s2 *= 0.3;
             s
         })
         .collect();
