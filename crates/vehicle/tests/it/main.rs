@@ -7,6 +7,7 @@ mod derivatives;
 mod dynamics;
 mod fuzz;
 mod import;
+mod lane_change;
 mod null_space;
 mod rig;
 mod templates;
