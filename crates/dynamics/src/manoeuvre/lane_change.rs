@@ -47,10 +47,12 @@
 //! car's grip or speed: a car too fast for it strikes cones, as the test means.
 //!
 //! The lanes are narrow: for a 1.76 m wide saloon the least peak curvature any line of the
-//! centre of mass can have (curvature bounded, heading along the tangent, the body clearing
-//! the cones: a linear programme over the line) is about 0.020 /m, so at 80 km/h even that
-//! ideal, bang-bang line asks about 10 m/s^2; the quintic line of the planner asks about
-//! 0.036 /m. An ordinary car on tyres of friction 1 passes this driver's run near 50 km/h.
+//! centre of mass can have (the line sampled every 0.25 m, its heading along the tangent,
+//! the body's sides at each cone's station within the lane limits to first order in the
+//! heading: a linear programme in the samples) is about 0.020 /m, so at 80 km/h even that
+//! ideal, bang-bang line asks about 10 m/s^2; the quintic lines of the planner ask
+//! 0.033-0.036 /m. A saloon on tyres of friction about 1 passes this driver's run near
+//! 55-60 km/h.
 
 use serde::{Deserialize, Serialize};
 
