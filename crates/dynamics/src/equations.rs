@@ -46,7 +46,7 @@
 //! remainder is of order `(Kyγ Cγ)²` ≈ 1e-5 for a passenger car).
 
 use kandc_tyre::{Pac2002, SlipInput};
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 use crate::controls::Controls;
 use crate::error::DynamicsError;
@@ -126,11 +126,10 @@ struct Geometry {
 fn geometry(c: &Corner, s: f64) -> Geometry {
     let k = &c.kinematics;
     let e = |m: &crate::maps::TravelMap| m.eval(s);
-    let (wx, wy, wz) = (
-        e(&k.wheel_centre_m[0]),
-        e(&k.wheel_centre_m[1]),
-        e(&k.wheel_centre_m[2]),
-    );
+    let [wx, wy, wz] = k
+        .wheel_centre_m
+        .each_ref()
+        .map(|m| m.eval_with_second_derivative(s));
     let (dx, dy, dz) = (
         e(&k.contact_from_centre_m[0]),
         e(&k.contact_from_centre_m[1]),
@@ -147,11 +146,7 @@ fn geometry(c: &Corner, s: f64) -> Geometry {
     Geometry {
         r: Vector3::new(wx.0, wy.0, wz.0),
         jw: Vector3::new(wx.1, wy.1, wz.1),
-        jw2: Vector3::new(
-            k.wheel_centre_m[0].second_derivative(s),
-            k.wheel_centre_m[1].second_derivative(s),
-            k.wheel_centre_m[2].second_derivative(s),
-        ),
+        jw2: Vector3::new(wx.2, wy.2, wz.2),
         d: Vector3::new(dx.0, dy.0, dz.0),
         dd: Vector3::new(dx.1, dy.1, dz.1),
         steer_kin: -sign * toe,
@@ -201,6 +196,50 @@ fn tyre_forces(
     Ok((f.fx_n, fy, mz))
 }
 
+/// A wheel's axes at its present steer and lean: the spin axis (body frame), the road-plane
+/// heading `h` and lateral `l` directions (earth frame), the contact point's forward speed
+/// `Vcx` along `h` and its lateral speed `Vcy` along `l`, and the TYDEX inclination.
+struct WheelAxes {
+    axis: Vector3<f64>,
+    h: Vector3<f64>,
+    l: Vector3<f64>,
+    vcx: f64,
+    vcy: f64,
+    gamma_t: f64,
+}
+
+impl WheelAxes {
+    fn new(rot: &Rotation3<f64>, pp: &Pass) -> Self {
+        let axis = spin_axis(pp.delta, pp.lean);
+        let a_e = rot * axis;
+        let h = Vector3::new(a_e.y, -a_e.x, 0.0).normalize();
+        let l = Vector3::new(-h.y, h.x, 0.0);
+        Self {
+            axis,
+            h,
+            l,
+            vcx: pp.v_p_earth.dot(&h),
+            vcy: pp.v_p_earth.dot(&l),
+            gamma_t: a_e.z.clamp(-1.0, 1.0).asin(),
+        }
+    }
+
+    /// `|Vcx|` floored, the slips' denominator, m/s.
+    fn slip_speed(&self) -> f64 {
+        self.vcx.abs().max(SLIP_SPEED_FLOOR_M_PER_S)
+    }
+
+    /// The kinematic slip angle `atan(Vcy / |Vcx|)`, rad.
+    fn alpha(&self) -> f64 {
+        (self.vcy / self.slip_speed()).atan()
+    }
+
+    /// The kinematic slip ratio `(ωw re − Vcx) / |Vcx|` at spin rate `spin` (rad/s).
+    fn kappa(&self, pp: &Pass, spin: f64) -> f64 {
+        (spin * pp.re - self.vcx) / self.slip_speed()
+    }
+}
+
 /// Per-corner intermediate values between the two passes.
 #[derive(Clone, Copy, Default)]
 struct Pass {
@@ -217,6 +256,42 @@ struct Pass {
     sigma: (f64, f64),
     /// Whether `(κ, α)` lag (are states).
     lag: (bool, bool),
+}
+
+/// The accelerations `a` of `M a = f` for the mass matrix of the module doc given in blocks:
+/// the body's 6×6 `M_bb`, each travel's coupling column `b_i` (rows `M_vs`, `M_ωs`) and its
+/// diagonal entry `d_i = M_ss,ii` (the travels couple to the body only, so `M_ss` is
+/// diagonal). Block elimination of the travels: the body's accelerations from the Schur
+/// complement `S = M_bb − Σ b_i b_iᵀ / d_i` with `S a_b = f_b − Σ b_i f_i / d_i` (Cholesky),
+/// then `a_i = (f_i − b_i·a_b) / d_i`. `M` is positive definite exactly when every `d_i` is
+/// positive and so is `S` (Golub & Van Loan, *Matrix Computations*, 4th ed., 2013, ch. 4:
+/// the Schur complement of a positive definite matrix); `None` otherwise.
+fn solve_mass(
+    body: &SMatrix<f64, 6, 6>,
+    coupling: &[SVector<f64, 6>; 4],
+    diagonal: &[f64; 4],
+    f: &SVector<f64, 10>,
+) -> Option<SVector<f64, 10>> {
+    if !diagonal.iter().all(|&d| d > 0.0) {
+        return None;
+    }
+    let mut schur = *body;
+    let mut rhs = f.fixed_rows::<6>(0).into_owned();
+    for ((b, &d), fi) in coupling
+        .iter()
+        .zip(diagonal)
+        .zip(f.fixed_rows::<4>(6).iter())
+    {
+        schur -= b * (b.transpose() / d);
+        rhs -= b * (fi / d);
+    }
+    let a_b = schur.cholesky()?.solve(&rhs);
+    let mut a = SVector::<f64, 10>::zeros();
+    a.fixed_rows_mut::<6>(0).copy_from(&a_b);
+    for (i, (b, &d)) in coupling.iter().zip(diagonal).enumerate() {
+        a[6 + i] = (f[6 + i] - b.dot(&a_b)) / d;
+    }
+    Some(a)
 }
 
 /// The time derivative of `state` under `controls`, the steering-wheel rate `sw_rate`
@@ -278,24 +353,14 @@ pub(crate) fn derivative(
             ..Pass::default()
         };
     }
-    let slips = |pp: &Pass, spin: f64| {
-        let a_e = rot * spin_axis(pp.delta, pp.lean);
-        let h = Vector3::new(a_e.y, -a_e.x, 0.0).normalize();
-        let l = Vector3::new(-h.y, h.x, 0.0);
-        let vcx = pp.v_p_earth.dot(&h);
-        let vcy = pp.v_p_earth.dot(&l);
-        let den = vcx.abs().max(SLIP_SPEED_FLOOR_M_PER_S);
-        let alpha = (vcy / den).atan();
-        let kappa = (spin * pp.re - vcx) / den;
-        let gamma_t = a_e.z.clamp(-1.0, 1.0).asin();
-        (alpha, kappa, gamma_t, vcx, h, l)
-    };
+    let wheel_axes = |pp: &Pass| WheelAxes::new(&rot, pp);
     let full = settings.tyres == TyreForces::Full;
     let mut loads = [[0.0; 3]; 4];
     if full {
         for (i, c) in model.corners.iter().enumerate() {
             let pp = &mut pass[i];
-            let (alpha_k, kappa_k, gamma_t, vcx, h, l) = slips(pp, state.spin_rad_per_s(i));
+            let ax = wheel_axes(pp);
+            let gamma_t = ax.gamma_t;
             // A slip lags when relaxation is on and the tyre has a relaxation length for it;
             // otherwise the kinematic slip acts at once.
             let tyre = &c.wheel.tyre;
@@ -307,14 +372,25 @@ pub(crate) fn derivative(
                 settings.relaxation && pp.sigma.0 > 0.0,
                 settings.relaxation && pp.sigma.1 > 0.0,
             );
-            let kappa = if pp.lag.0 { x[ix::KAPPA + i] } else { kappa_k };
-            let alpha = if pp.lag.1 { x[ix::ALPHA + i] } else { alpha_k };
+            // The kinematic slips only where they act at once (no relaxation).
+            let spin = state.spin_rad_per_s(i);
+            let kappa = if pp.lag.0 {
+                x[ix::KAPPA + i]
+            } else {
+                ax.kappa(pp, spin)
+            };
+            let alpha = if pp.lag.1 {
+                x[ix::ALPHA + i]
+            } else {
+                ax.alpha()
+            };
             pp.kappa = kappa;
             pp.alpha = alpha;
             pp.gamma_t = gamma_t;
-            let f = tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, vcx).map_err(tyre_err)?;
+            let f =
+                tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, ax.vcx).map_err(tyre_err)?;
             pp.forces = f;
-            let fb = rt * (h * f.0 + l * f.1);
+            let fb = rt * (ax.h * f.0 + ax.l * f.1);
             loads[i] = [fb.x, fb.y, f.2];
         }
     }
@@ -334,15 +410,19 @@ pub(crate) fn derivative(
     };
 
     // Pass 2: the deflected wheels, final forces, generalised forces.
-    let mut mass = SMatrix::<f64, 10, 10>::zeros();
+    // The mass matrix in blocks: the body's 6×6, each travel's coupling column and its
+    // diagonal entry (the travels couple to the body only).
+    let mut body = SMatrix::<f64, 6, 6>::zeros();
+    let mut coupling = [SVector::<f64, 6>::zeros(); 4];
+    let mut diagonal = [0.0; 4];
     let mut f = SVector::<f64, 10>::zeros();
     let mut dx = SVector::<f64, N_STATE>::zeros();
     let mut outs = [CornerOut::default(); 4];
     let m_total = model.total_mass_kg();
     let inertia = Matrix3::from_fn(|r, c| model.sprung_inertia_kg_m2[r][c]);
-    mass.fixed_view_mut::<3, 3>(0, 0)
+    body.fixed_view_mut::<3, 3>(0, 0)
         .copy_from(&(Matrix3::identity() * m_total));
-    mass.fixed_view_mut::<3, 3>(3, 3).copy_from(&inertia);
+    body.fixed_view_mut::<3, 3>(3, 3).copy_from(&inertia);
     let mut fv = g_b * m_total - w.cross(&v) * model.sprung_mass_kg;
     let mut fw = -w.cross(&(inertia * w));
     if let Some(a) = &model.aero {
@@ -359,7 +439,9 @@ pub(crate) fn derivative(
         let pp = &mut pass[i];
         pp.delta += dfl[0];
         pp.lean += dfl[1];
-        let (alpha_k, kappa_k, gamma_t, vcx, h, l) = slips(pp, spin);
+        let ax = wheel_axes(pp);
+        let (alpha_k, kappa_k) = (ax.alpha(), ax.kappa(pp, spin));
+        let (gamma_t, vcx, h, l) = (ax.gamma_t, ax.vcx, ax.h, ax.l);
         let (mut fx_w, mut fy_w, mut mz) = pp.forces;
         if full && !(pp.lag.0 && pp.lag.1) {
             // A slip that does not lag sees the deflected wheel: evaluate again.
@@ -399,7 +481,7 @@ pub(crate) fn derivative(
             g.d.cross(&g.dd).y / g.d.norm_squared(),
             g.dsteer_ds,
         );
-        let axis = spin_axis(pp.delta, pp.lean);
+        let axis = ax.axis;
         let td = controls.drive_torque_n_m[i];
         let tb = controls.brake_torque_n_m[i].max(0.0);
         let spin_acc = (td
@@ -431,20 +513,18 @@ pub(crate) fn derivative(
         // Mass matrix.
         let sr = skew(&g.r);
         let mvw = -sr * mu;
-        let mut block = mass.fixed_view_mut::<3, 3>(0, 3);
+        let mut block = body.fixed_view_mut::<3, 3>(0, 3);
         block += mvw;
-        let mut block = mass.fixed_view_mut::<3, 3>(3, 0);
+        let mut block = body.fixed_view_mut::<3, 3>(3, 0);
         block -= mvw;
-        let mut block = mass.fixed_view_mut::<3, 3>(3, 3);
+        let mut block = body.fixed_view_mut::<3, 3>(3, 3);
         block -= sr * sr * mu;
         let rj = g.r.cross(&g.jw) * mu;
         for k in 0..3 {
-            mass[(k, 6 + i)] = mu * g.jw[k];
-            mass[(6 + i, k)] = mu * g.jw[k];
-            mass[(3 + k, 6 + i)] = rj[k];
-            mass[(6 + i, 3 + k)] = rj[k];
+            coupling[i][k] = mu * g.jw[k];
+            coupling[i][3 + k] = rj[k];
         }
-        mass[(6 + i, 6 + i)] = mu * g.jw.norm_squared();
+        diagonal[i] = mu * g.jw.norm_squared();
         // Steering: moment about the steering axis, referred to the pinion.
         if let Some(side) = c.steered {
             let [trail, scrub] = c.steering_levers_m;
@@ -476,13 +556,10 @@ pub(crate) fn derivative(
     }
     f.fixed_rows_mut::<3>(0).copy_from(&fv);
     f.fixed_rows_mut::<3>(3).copy_from(&fw);
-    let acc = mass
-        .cholesky()
-        .map(|ch| ch.solve(&f))
-        .ok_or(DynamicsError::NonFinite {
-            time_s,
-            what: "the mass matrix is not positive definite",
-        })?;
+    let acc = solve_mass(&body, &coupling, &diagonal, &f).ok_or(DynamicsError::NonFinite {
+        time_s,
+        what: "the mass matrix is not positive definite",
+    })?;
     let vdot = acc.fixed_rows::<3>(0).into_owned();
     let wdot = acc.fixed_rows::<3>(3).into_owned();
     // Kinematics: earth-frame position rate and ZYX Euler-angle rates (Kane & Levinson 1985,

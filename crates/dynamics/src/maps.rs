@@ -96,10 +96,15 @@ impl TravelMap {
     /// `d²y/ds²` at travel `s` (zero on the tangent continuations).
     #[must_use]
     pub fn second_derivative(&self, s: f64) -> f64 {
-        if s < self.min_m || s > self.max_m {
-            return 0.0;
-        }
-        let xi = s / self.scale_m;
+        self.eval_with_second_derivative(s).2
+    }
+
+    /// `(y(s), dy/ds(s), d²y/ds²(s))` at travel `s` (m) in one Horner pass: the values of
+    /// [`TravelMap::eval`] and [`TravelMap::second_derivative`] together.
+    #[must_use]
+    pub fn eval_with_second_derivative(&self, s: f64) -> (f64, f64, f64) {
+        let end = s.clamp(self.min_m, self.max_m);
+        let xi = end / self.scale_m;
         let mut y = 0.0;
         let mut dy = 0.0;
         let mut d2 = 0.0;
@@ -108,7 +113,13 @@ impl TravelMap {
             dy = dy * xi + y;
             y = y * xi + c;
         }
-        d2 / (self.scale_m * self.scale_m)
+        let slope = dy / self.scale_m;
+        let curvature = if s < self.min_m || s > self.max_m {
+            0.0
+        } else {
+            d2 / (self.scale_m * self.scale_m)
+        };
+        (y + slope * (s - end), slope, curvature)
     }
 }
 
