@@ -19,10 +19,11 @@
 
 use kandc_dynamics::manoeuvre::{SineWithDwell, SlowlyIncreasingSteer};
 use kandc_dynamics::{
-    Hooks, Manoeuvre, Metrics, Sample, SimulationOptions, SteadyOptions, VehicleInfo, VehicleModel,
-    initial_state, simulate_with, steady_state,
+    Hooks, Manoeuvre, Metrics, Run, Sample, SimulationOptions, SteadyOptions, VehicleInfo,
+    VehicleModel, initial_state, simulate_with, steady_state,
 };
 use kandc_vehicle::{ResolvedVehicle, StiffnessId};
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::StudyError;
@@ -159,63 +160,85 @@ impl FullVehicle {
     /// left at `speed_m_per_s` with steering-wheel angles of [`MAX_SEARCH_STEP_DEG`],
     /// twice that, ... up to the lock, and its angle (rad); a step whose run diverges (the
     /// car spins) or that does not settle counts as not holding its turn.
+    /// The steps are simulated in parallel and compared in the order of their angles.
     #[must_use]
     pub fn max_steady_lat_acc(&self, speed_m_per_s: f64) -> (f64, f64) {
-        let mut best = (0.0, 0.0);
+        let mut angles = Vec::new();
         let mut angle = MAX_SEARCH_STEP_DEG.to_radians();
         while angle <= self.info.max_steering_wheel_rad + 1e-9 {
-            let m = Manoeuvre::Step(kandc_dynamics::manoeuvre::StepSteer {
-                speed_m_per_s,
-                amplitude_rad: angle,
-                ..kandc_dynamics::manoeuvre::StepSteer::default()
-            });
-            if let Ok(ManoeuvreResult {
-                metrics: Metrics::Step(s),
-                ..
-            }) = self.run(&m, None)
-                && s.lat_acc.steady_state > best.0
-            {
-                best = (s.lat_acc.steady_state, angle);
-            }
+            angles.push(angle);
             angle += MAX_SEARCH_STEP_DEG.to_radians();
+        }
+        let steady: Vec<Option<f64>> = angles
+            .par_iter()
+            .map(|&angle| {
+                let m = Manoeuvre::Step(kandc_dynamics::manoeuvre::StepSteer {
+                    speed_m_per_s,
+                    amplitude_rad: angle,
+                    ..kandc_dynamics::manoeuvre::StepSteer::default()
+                });
+                match self.run(&m, None) {
+                    Ok(ManoeuvreResult {
+                        metrics: Metrics::Step(s),
+                        ..
+                    }) => Some(s.lat_acc.steady_state),
+                    _ => None,
+                }
+            })
+            .collect();
+        let mut best = (0.0, 0.0);
+        for (&angle, a) in angles.iter().zip(steady) {
+            if let Some(a) = a
+                && a > best.0
+            {
+                best = (a, angle);
+            }
         }
         best
     }
 
-    /// Simulate every run of `m` and read its metrics. `progress` is told the fraction of
-    /// the whole manoeuvre done (by simulated time).
+    /// Simulate every run of `m` and read its metrics. The runs are independent and are
+    /// simulated in parallel (each alone and in the manoeuvre's order, so the histories are
+    /// the same at any thread count; of several failed runs the first is reported).
+    /// `progress` is told the fraction of the whole manoeuvre done (by simulated time):
+    /// through a single run as it goes, after each group of as many runs as there are
+    /// threads otherwise.
     pub fn run(
         &self,
         m: &Manoeuvre,
         mut progress: Option<&mut dyn FnMut(f64)>,
     ) -> Result<ManoeuvreResult, StudyError> {
-        let runs = m
+        let mut runs = m
             .runs(&self.info)
             .map_err(|e| StudyError::manoeuvre(m.name(), e))?;
-        let total: f64 = runs.iter().map(|r| r.duration_s).sum();
-        let mut done = 0.0;
-        let mut histories = Vec::with_capacity(runs.len());
-        for mut run in runs {
-            let init = initial_state(&self.model, run.initial_speed_m_per_s)
-                .map_err(|e| StudyError::dynamics(m.name(), e))?;
-            let options = SimulationOptions {
-                duration_s: run.duration_s,
-                ..self.simulation
+        let histories = if runs.len() == 1 {
+            let run = runs.remove(0);
+            vec![self.simulate_run(m, run, progress)?]
+        } else {
+            let total: f64 = runs.iter().map(|r| r.duration_s).sum();
+            let group = match progress {
+                Some(_) => rayon::current_num_threads().max(1),
+                None => runs.len(),
             };
-            let mut report = |f: f64| {
-                if let Some(p) = progress.as_deref_mut() {
-                    p((done + f * run.duration_s) / total);
+            let mut histories = Vec::with_capacity(runs.len());
+            let mut done = 0.0;
+            let mut runs = runs.into_iter().peekable();
+            while runs.peek().is_some() {
+                let batch: Vec<Run> = runs.by_ref().take(group).collect();
+                done += batch.iter().map(|r| r.duration_s).sum::<f64>();
+                let results: Vec<Result<Vec<Sample>, StudyError>> = batch
+                    .into_par_iter()
+                    .map(|run| self.simulate_run(m, run, None))
+                    .collect();
+                for h in results {
+                    histories.push(h?);
                 }
-            };
-            let hooks = Hooks {
-                progress: Some(&mut report),
-                ..Hooks::default()
-            };
-            let h = simulate_with(&self.model, &init, &mut run.driver, &options, hooks)
-                .map_err(|e| StudyError::dynamics(m.name(), e))?;
-            done += run.duration_s;
-            histories.push(h);
-        }
+                if let Some(p) = progress.as_deref_mut() {
+                    p(done / total);
+                }
+            }
+            histories
+        };
         let metrics = m
             .metrics(&self.info, &histories)
             .map_err(|e| StudyError::manoeuvre(m.name(), e))?;
@@ -224,6 +247,28 @@ impl FullVehicle {
             histories,
             metrics,
         })
+    }
+
+    /// One run of `m` from straight running at its initial speed, `progress` told the
+    /// fraction of the run done.
+    fn simulate_run(
+        &self,
+        m: &Manoeuvre,
+        mut run: Run,
+        progress: Option<&mut dyn FnMut(f64)>,
+    ) -> Result<Vec<Sample>, StudyError> {
+        let init = initial_state(&self.model, run.initial_speed_m_per_s)
+            .map_err(|e| StudyError::dynamics(m.name(), e))?;
+        let options = SimulationOptions {
+            duration_s: run.duration_s,
+            ..self.simulation
+        };
+        let hooks = Hooks {
+            progress,
+            ..Hooks::default()
+        };
+        simulate_with(&self.model, &init, &mut run.driver, &options, hooks)
+            .map_err(|e| StudyError::dynamics(m.name(), e))
     }
 
     /// The sine with dwell `m` with its reference angle `A` from the slowly increasing steer

@@ -11,6 +11,7 @@
 mod bicycle;
 mod closed_loop;
 mod common;
+mod convergence;
 mod energy;
 mod frf;
 mod lane_change;

@@ -1,0 +1,124 @@
+//! Convergence of the fixed-step integration on the hand-built vehicle: the ISO 7401 step
+//! steer's metrics at the default step against a run at a step eight times finer, and the
+//! order of the classical Runge–Kutta method as the independent check that the fine run is
+//! converged. RK4's global error is `C h^4` for a smooth right-hand side (Hairer, Nørsett &
+//! Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., 1993, §II.3, Theorem 3.6),
+//! so halving the step divides it by 2^4 = 16, and a run at `h/8` carries 1/4096 of the
+//! error at `h`. Within each control period the controls are held, so the right-hand side
+//! is smooth there and the order holds at the recorded samples.
+
+use kandc_dynamics::manoeuvre::StepSteer;
+use kandc_dynamics::metrics::StepMetrics;
+use kandc_dynamics::{
+    Manoeuvre, Metrics, Sample, SimulationOptions, VehicleInfo, initial_state, simulate,
+};
+
+use crate::common::{A_M, B_M, HALF_TRACK_M, RATIO, SPRUNG_KG, UNSPRUNG_KG, WHEEL_RADIUS_M};
+
+/// The drivers' view of the hand-built vehicle (its outline as a saloon's).
+fn info() -> VehicleInfo {
+    VehicleInfo {
+        wheelbase_m: A_M + B_M,
+        steering_ratio: RATIO,
+        mass_kg: SPRUNG_KG + 4.0 * UNSPRUNG_KG,
+        wheel_radius_m: WHEEL_RADIUS_M,
+        drive_share: [0.5, 0.5, 0.0, 0.0],
+        body_width_m: 2.0 * HALF_TRACK_M + 0.25,
+        body_length_m: A_M + B_M + 1.9,
+        cg_to_front_m: A_M + 0.9,
+        max_steering_wheel_rad: 540_f64.to_radians(),
+        understeer_rad_per_m_s2: 0.002,
+    }
+}
+
+/// The step steer `m` simulated at step `step_s`: its history and metrics.
+fn step_at(m: StepSteer, step_s: f64) -> (Vec<Sample>, StepMetrics) {
+    let model = crate::common::vehicle();
+    let manoeuvre = Manoeuvre::Step(m);
+    let mut runs = manoeuvre.runs(&info()).unwrap();
+    let mut run = runs.remove(0);
+    let init = initial_state(&model, run.initial_speed_m_per_s).unwrap();
+    let options = SimulationOptions {
+        duration_s: run.duration_s,
+        step_s,
+        ..SimulationOptions::default()
+    };
+    let h = simulate(&model, &init, &mut run.driver, &options).unwrap();
+    let Metrics::Step(s) = manoeuvre.metrics(&info(), &[h.clone()]).unwrap() else {
+        panic!("a step gives step metrics");
+    };
+    (h, s)
+}
+
+/// The yaw rate (rad/s) of `h` at the sample nearest `t` (s).
+fn yaw_rate_at(h: &[Sample], t: f64) -> f64 {
+    let s = h
+        .iter()
+        .min_by(|a, b| {
+            (a.observation.time_s - t)
+                .abs()
+                .total_cmp(&(b.observation.time_s - t).abs())
+        })
+        .unwrap();
+    s.observation.yaw_rate_rad_per_s
+}
+
+#[test]
+fn step_steer_metrics_at_the_default_step_agree_with_a_fine_reference() {
+    // 20 deg at 100 km/h (0.4 g on this car) and at 180 km/h (the relaxation rate |Vx|/σ
+    // is the highest there), 10 deg at 30 km/h (the lowest speed of the manoeuvres).
+    let h = SimulationOptions::default().step_s;
+    for (kmh, deg) in [(100.0, 20.0), (180.0, 10.0), (30.0, 60.0)] {
+        let m = StepSteer {
+            speed_m_per_s: kmh / 3.6,
+            amplitude_rad: f64::to_radians(deg),
+            ..StepSteer::default()
+        };
+        let (_, s) = step_at(m, h);
+        let (_, r) = step_at(m, h / 8.0);
+        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+        for (what, a, b) in [
+            (
+                "yaw-rate steady state",
+                s.yaw_rate.steady_state,
+                r.yaw_rate.steady_state,
+            ),
+            (
+                "yaw-rate response time",
+                s.yaw_rate.response_time_s,
+                r.yaw_rate.response_time_s,
+            ),
+            (
+                "lateral-acceleration steady state",
+                s.lat_acc.steady_state,
+                r.lat_acc.steady_state,
+            ),
+            (
+                "lateral-acceleration response time",
+                s.lat_acc.response_time_s,
+                r.lat_acc.response_time_s,
+            ),
+        ] {
+            assert!(rel(a, b) < 1e-3, "{kmh} km/h, {what}: {a} at {h} s vs {b}");
+        }
+    }
+}
+
+#[test]
+fn halving_the_step_divides_the_error_by_sixteen() {
+    // The yaw rate 0.2 s after the end of the ramp (mid-transient) of the 100 km/h step, at
+    // steps of 5, 2.5, 2 and 1 ms against 0.25 ms (whose own error is at most 1/256 of the
+    // 1 ms run's): the ratios of the errors at h and h/2 are 16 within the rounding of the
+    // reference and of the higher-order terms.
+    let m = StepSteer::default();
+    let t = m.start_s + m.ramp_time_s + 0.2;
+    let reference = yaw_rate_at(&step_at(m, 0.25e-3).0, t);
+    let error = |step: f64| (yaw_rate_at(&step_at(m, step).0, t) - reference).abs();
+    for (coarse, fine) in [(5e-3, 2.5e-3), (2e-3, 1e-3)] {
+        let ratio = error(coarse) / error(fine);
+        assert!(
+            (10.0..26.0).contains(&ratio),
+            "error ratio {ratio} from {coarse} s to {fine} s"
+        );
+    }
+}
