@@ -2,7 +2,8 @@
 //! steer's metrics at the default step against a run at a step eight times finer, and the
 //! order of the classical Runge–Kutta method as the independent check that the fine run is
 //! converged. RK4's global error is `C h^4` for a smooth right-hand side (Hairer, Nørsett &
-//! Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., 1993, §II.3, Theorem 3.6),
+//! Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., 1993, §II.3: a method of
+//! order p converges with a global error of order h^p),
 //! so halving the step divides it by 2^4 = 16, and a run at `h/8` carries 1/4096 of the
 //! error at `h`. Within each control period the controls are held, so the right-hand side
 //! is smooth there and the order holds at the recorded samples.
@@ -65,8 +66,10 @@ fn yaw_rate_at(h: &[Sample], t: f64) -> f64 {
 
 #[test]
 fn step_steer_metrics_at_the_default_step_agree_with_a_fine_reference() {
-    // 20 deg at 100 km/h (0.4 g on this car) and at 180 km/h (the relaxation rate |Vx|/σ
-    // is the highest there), 10 deg at 30 km/h (the lowest speed of the manoeuvres).
+    // Steering-wheel steps of 20 deg at 100 km/h, 10 deg at 180 km/h (where the relaxation
+    // rate |Vx|/σ is the highest) and 60 deg at 30 km/h (the lowest speed a manoeuvre
+    // starts from). The default step's metrics are within 0.1 % of the run at h/8, whose
+    // own error is 1/4096 of theirs (the order test below).
     let h = SimulationOptions::default().step_s;
     for (kmh, deg) in [(100.0, 20.0), (180.0, 10.0), (30.0, 60.0)] {
         let m = StepSteer {
