@@ -45,7 +45,10 @@ fn step_at(m: StepSteer, step_s: f64) -> (Vec<Sample>, StepMetrics) {
         ..SimulationOptions::default()
     };
     let h = simulate(&model, &init, &mut run.driver, &options).unwrap();
-    let Metrics::Step(s) = manoeuvre.metrics(&info(), &[h.clone()]).unwrap() else {
+    let Metrics::Step(s) = manoeuvre
+        .metrics(&info(), std::slice::from_ref(&h))
+        .unwrap()
+    else {
         panic!("a step gives step metrics");
     };
     (h, s)
