@@ -19,7 +19,7 @@
 //! sine-with-dwell series) and ISO 7401 steps at 30 and 180 km/h (the lowest speed the
 //! manoeuvres start from, and the highest relaxation rate), the largest relative deviation of
 //! a reported metric is 5e-5 at 1 ms, 6e-4 at 2 ms (the lateral-acceleration response time at
-//! 30 km/h; f6 2.2e-4, the yaw-rate response time 1.3e-4), 1.3e-3 at 2.5 ms and 5.5e-3 at
+//! 30 km/h; f6 2.2e-4, the yaw-rate response time 1.3e-4), 1.2e-3 at 2.5 ms and 5.5e-3 at
 //! 5 ms (the yaw-rate response time at 180 km/h; f5 and f6 2–3e-3), falling by about 16 per
 //! halving of the step as the method's order says. Every run is stable at every one of these
 //! steps (4 ms is not a divisor of the 10 ms control period). 2 ms is the largest of them that
