@@ -326,10 +326,24 @@ pub(crate) fn derivative(
 
     let geo: [Geometry; 4] =
         std::array::from_fn(|i| geometry(&model.corners[i], state.travel_m(i)));
-    let tyre_err = |e: kandc_tyre::Error| DynamicsError::InvalidInput {
-        name: format!("tyre input at t = {time_s:.6e} s: {e}"),
-        value: time_s,
-        reason: "a tyre's operating point must be valid",
+    // A wheel whose contact point moves backwards relative to its heading (a slip angle
+    // beyond ±π/2) belongs to a car that has spun: the run has left the model's range.
+    let tyre_err = |e: kandc_tyre::Error| match e {
+        kandc_tyre::Error::InvalidInput {
+            name: "slip_angle_rad",
+            value,
+            ..
+        } => DynamicsError::Diverged {
+            time_s,
+            what: "a wheel's slip angle, the vehicle spun (rad)",
+            value,
+            limit: std::f64::consts::FRAC_PI_2,
+        },
+        e => DynamicsError::InvalidInput {
+            name: format!("tyre input at t = {time_s:.6e} s: {e}"),
+            value: time_s,
+            reason: "a tyre's operating point must be valid",
+        },
     };
 
     // Pass 1: loads, kinematic slips without compliance, forces at the slips the tyre sees.
@@ -437,13 +451,20 @@ pub(crate) fn derivative(
                 let mut deflected = *pp;
                 deflected.delta += deflections[i][0];
                 deflected.lean += deflections[i][1];
-                let (alpha_k, kappa_k, gamma_t, vcx, h, l) =
-                    slips(&deflected, state.spin_rad_per_s(i));
-                let kappa = if pp.lag.0 { x[ix::KAPPA + i] } else { kappa_k };
-                let alpha = if pp.lag.1 { x[ix::ALPHA + i] } else { alpha_k };
-                let f =
-                    tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, vcx).map_err(tyre_err)?;
-                let fb = rt * (h * f.0 + l * f.1);
+                let ax = wheel_axes(&deflected);
+                let kappa = if pp.lag.0 {
+                    x[ix::KAPPA + i]
+                } else {
+                    ax.kappa(&deflected, state.spin_rad_per_s(i))
+                };
+                let alpha = if pp.lag.1 {
+                    x[ix::ALPHA + i]
+                } else {
+                    ax.alpha()
+                };
+                let f = tyre_forces(&c.wheel, pp.fz, kappa, alpha, ax.gamma_t, ax.vcx)
+                    .map_err(tyre_err)?;
+                let fb = rt * (ax.h * f.0 + ax.l * f.1);
                 let g = [fb.x, fb.y, f.2];
                 let now = loads[i];
                 let slope = match previous[i] {

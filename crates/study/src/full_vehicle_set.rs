@@ -14,7 +14,8 @@
 //! - constant radius 100 m from 30 km/h, the speed raised at 0.5 m/s^2 after 3 s (ISO 4138
 //!   asks only for a slow increase; at 0.5 m/s^2 the longitudinal inertia force is 5 % of the
 //!   weight) to 1.1 g;
-//! - the ISO 3888-2 lane change at 80 km/h as its crate defines it;
+//! - the ISO 3888-2 lane change at 55 km/h, its crate's course and driver otherwise
+//!   ([`STUDY_LANE_CHANGE_KMH`]);
 //! - the slowly increasing steer and sine with dwell as UN R140 / FMVSS 126 define them, the
 //!   series from 1.5 A up to the larger of 6.5 A and 270 deg.
 
@@ -30,6 +31,14 @@ use serde::Serialize;
 use crate::choice::{ComparisonRow, percent_change};
 use crate::full_vehicle::{FullVehicle, scaled_vehicle};
 use crate::report::escape;
+
+/// Entry speed of the study's ISO 3888-2 lane change, km/h. The standard leaves the speed to
+/// the test; its lanes are narrow (the least curved line whose body clears the cones asks
+/// about 1 g at 80 km/h of a 1.76 m wide car), and a comparison is only informative below
+/// the original car's limit: the reference sedan passes the crate's driver at 55 km/h and
+/// strikes a cone at 60 km/h. At 55 km/h the check "no worse than the original" asks the
+/// optimised car to pass where the original passes.
+pub const STUDY_LANE_CHANGE_KMH: f64 = 55.0;
 
 /// The manoeuvres the study runs on each car.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -65,7 +74,10 @@ impl FullVehicleSettings {
                 max_lat_acc_g: 1.1,
                 ..ConstantRadius::default()
             },
-            lane_change: LaneChange::default(),
+            lane_change: LaneChange {
+                speed_m_per_s: STUDY_LANE_CHANGE_KMH / 3.6,
+                ..LaneChange::default()
+            },
             slowly_increasing_steer: SlowlyIncreasingSteer::default(),
             sine_dwell: SineWithDwell::default(),
         }
@@ -404,7 +416,7 @@ pub fn report_fragment(r: &FullVehicleResults) -> String {
         "<h2>Full-vehicle manoeuvres (non-linear model)</h2>\n<p>Each car in the non-linear \
          full-vehicle model with its K&amp;C maps and PAC2002 tyres: ISO 7401 step at 100 km/h, \
          swept sine 0.1-3 Hz (20 s chirp), ISO 4138 constant radius 100 m (speed raised at \
-         0.5 m/s<sup>2</sup>), ISO 3888-2 lane change at 80 km/h, UN R140 / FMVSS 126 slowly \
+         0.5 m/s<sup>2</sup>), ISO 3888-2 lane change at 55 km/h, UN R140 / FMVSS 126 slowly \
          increasing steer and sine with dwell.</p>\n<table><tr><th class=l>manoeuvre</th>\
          <th class=l>metric</th><th>original</th><th>optimised</th></tr>\n",
     );

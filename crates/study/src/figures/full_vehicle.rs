@@ -22,7 +22,8 @@ const STEP_COLUMNS: [(usize, &str, &str); 4] = [
 
 /// The figure (module doc), with the study's settings of the manoeuvres
 /// ([`FullVehicleSettings::study`]): a 20 deg step at 100 km/h, a 100 m circle with the
-/// speed raised at 0.5 m/s² to the limit, the lane change at 80 km/h.
+/// speed raised at 0.5 m/s² to the limit, the lane change at 55 km/h
+/// ([`crate::full_vehicle_set::STUDY_LANE_CHANGE_KMH`]).
 ///
 /// Units at this edge only: deg, deg/s and m/s² through [`HistoryRow`] (the one
 /// conversion), the constant radius's curves as its metrics give them (deg against m/s²),
@@ -106,7 +107,7 @@ pub fn fig_full_vehicle(ctx: &FigureContext) -> Result<Figure, FigureError> {
             ));
         }
         panels.push(Panel::Chart(Chart {
-            title: "ISO 3888-2 lane change at 80 km/h: path".to_owned(),
+            title: "ISO 3888-2 lane change at 55 km/h: path".to_owned(),
             x: Axis::new("x", "m"),
             y: Axis::new("y", "m"),
             series,
