@@ -124,8 +124,10 @@ fn every_manoeuvre(vehicle: Option<&Path>) {
             ],
         ),
         (
+            // Below the cars' limit on this course: at the default 80 km/h the sedan with its
+            // `.tir` tyres spins, which ends the run as diverged (exit 1).
             "lane-change",
-            &[],
+            &["--speed", "55"],
             &[
                 "passed",
                 "cone_strikes",
