@@ -7,7 +7,7 @@
 //! | sprung mass, inertia | `[body]`: roll inertia, roll–yaw product `I_xz` (tensor entry `−I_xz`), yaw inertia (the whole car's less the unsprung point masses' `m_u (x² + y²)`), pitch inertia (not in the file: below) |
 //! | unsprung mass per corner | `[body] unsprung_mass_kg` split between the axles in proportion to the static axle loads (`m_u b / L` front), half to each side, as [`crate::params::nonlinear_tyres`] does |
 //! | sprung-mass centre | at the whole car's `x` (the split keeps the unsprung centre there), height [`crate::params::sprung_cg_height_m`] |
-//! | wheel centre, contact point, toe, camber, spring and damper length, bar link vs travel | the rigid-linkage sweep of each axle (`kandc-kinematics`, ±80 mm, 5 mm steps), fitted by degree-5 polynomials ([`TravelMap::fit`]); right side mirrored |
+//! | wheel centre, contact point, toe, camber, spring and damper length, bar link vs travel | the rigid-linkage sweep of each axle (`kandc-kinematics`, ±80 mm, 5 mm steps), fitted by degree-5 polynomials ([`TravelMap::fit`]); right side mirrored; the slopes of toe, camber and the contact point's lateral path corrected to the K&C's roll steer, roll camber and force-based roll centre ([`dynamics_model`]) |
 //! | compliance (steer, inclination per `Fx`, `Fy`, `Mz`; wheel-centre `x`, `y` per `Fx`, `Fy`) | the compliance crate at design: the K&C coefficients of [`kandc_kinematics::AxleKc`] (wheel held at its height) and the wheel-centre compliance matrix ([`kandc_compliance::coefficients::AxleModel::wheel_compliance_6x6`]); constant over travel |
 //! | spring rate, preload; bar rate | the axle's suspension input ([`crate::suspension::suspension_input`]) |
 //! | damper | `[front.damper]`, `[rear.damper]` (linear) |
@@ -259,7 +259,7 @@ pub fn dynamics_model(r: &ResolvedVehicle) -> Result<VehicleModel, Error> {
     let mut bars = Vec::with_capacity(2);
     let mut unsprung_x2 = 0.0;
     for (axle, model) in [(Axle::Front, front_model), (Axle::Rear, rear_model)] {
-        let maps = sweep(r, axle)?;
+        let mut maps = sweep(r, axle)?;
         let half_track = maps.wheel_centre[1][maps.travel.len() / 2];
         let (x_axle, share) = match axle {
             Axle::Front => (b.cg_to_front_axle_m, b.cg_to_rear_axle_m / l),
@@ -319,6 +319,34 @@ pub fn dynamics_model(r: &ResolvedVehicle) -> Result<VehicleModel, Error> {
             .zip(&maps.travel)
             .map(|(c, s)| c + camber_slope * s)
             .collect();
+        // The jacking of the lateral tyre forces: by virtual work (Kane & Levinson 1985,
+        // ch. 6) a lateral force `Fy` at the contact point `P(s)` gives the travel the
+        // generalised force `Fy dPy/ds`, which a vertical contact force balances when
+        // `ΔFz dPz/ds + Fy dPy/ds = 0`; on a swing arm through the roll centre at height `h`
+        // above the ground in the centre plane (left wheel at `y = t/2`) the contact point's
+        // path is normal to the line to that centre, so `dPy/dPz = h / (t/2)` and the jacking
+        // force per lateral force is `h / (t/2)` (Milliken & Milliken, Race Car Vehicle
+        // Dynamics, 1995, ch. 17; Dixon, Suspension Geometry and Computation, 2009, ch. 6).
+        // The rigid sweep gives the kinematic centre; the K&C rig's is force-based (the
+        // bushings deflect under the lateral force), so the contact point's lateral slope is
+        // corrected linearly to `dPy/ds = h_kc (dPz/ds) / (t/2)`, mirror-symmetric.
+        let contact_slope = {
+            let mid = maps.travel.len() / 2;
+            let (wy, cy) = (
+                fit(&maps.travel, &maps.wheel_centre[1], "wheel centre")?,
+                fit(&maps.travel, &maps.contact[1], "contact point")?,
+            );
+            let (wz, cz) = (
+                fit(&maps.travel, &maps.wheel_centre[2], "wheel centre")?,
+                fit(&maps.travel, &maps.contact[2], "contact point")?,
+            );
+            let half_contact = maps.wheel_centre[1][mid] + maps.contact[1][mid];
+            let dz = wz.eval(0.0).1 + cz.eval(0.0).1;
+            akc.roll_centre_height_m * dz / half_contact - wy.eval(0.0).1 - cy.eval(0.0).1
+        };
+        for (c, s) in maps.contact[1].iter_mut().zip(&maps.travel) {
+            *c += contact_slope * s;
+        }
         let spring_map = fit(&maps.travel, &maps.spring, "spring length")?;
         let (_, mr) = spring_map.eval(0.0);
         // The K&C wheel rate is the rig's whole tangent with the wheel centre held on its

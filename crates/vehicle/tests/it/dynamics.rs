@@ -64,12 +64,8 @@ impl Driver for Hold {
 /// - Aligning moments: the full model's `Mz` act on the car; the paper's linear model
 ///   (`aligning_moment_in_yaw = false`) has them only through the compliance steer. The
 ///   linear model's option puts them in its yaw balance (3.0 % of the gain).
-/// - Roll axis: the full model's lateral forces enter the body through the rigid linkage's
-///   contact-point path (kinematic roll centres, 69 mm front and 85 mm rear); the K&C's
-///   roll centres are force-based and include the bushings' compliance (71 and 96 mm), which
-///   the full model's compliance (steer, inclination and wheel-centre x, y per force) does not
-///   carry. The linear model takes here the full model's roll centres (0.6 % of the gain, 3 %
-///   of the roll).
+/// - Roll axis: nothing imposed; the full model's contact paths carry the K&C's force-based
+///   roll centres (`jacking_of_the_full_model_is_the_force_based_roll_centre`).
 ///
 /// Tyre load sensitivity enters the small-amplitude gain at second order (the left and right
 /// tyres' stiffness changes cancel), and the camber thrust and compliance paths agree in sign
@@ -105,41 +101,52 @@ fn sedan_with_linear_assumptions() -> (
         w.free_radius_m = rigid + (w.free_radius_m - rigid) / 20.0;
         w.vertical_stiffness_n_per_m *= 20.0;
     }
-    // The kinematic roll centre: where the normal to the contact point's path in the front
-    // view meets the car's centre plane, `h = (t/2) (dy/ds) / (dz/ds)` (Dixon, Suspension
-    // Geometry and Computation, ch. 6), from the full model's own maps (left wheels).
-    let roll_centre = |c: &kandc_dynamics::model::Corner| {
-        let k = &c.kinematics;
-        let (y, y_contact) = (
+    let mut p = e.params;
+    p.aligning_moment_in_yaw = true;
+    (model, p)
+}
+
+/// The jacking of the full model against the K&C rig's force-based roll centre. Static check
+/// by virtual work on the model's own maps (left wheel, design travel): a lateral force `Fy`
+/// at the contact point `P(s)` and a vertical force `ΔFz` leave the travel in equilibrium
+/// when `Fy dPy/ds + ΔFz dPz/ds = 0`; the body then carries the vertical force `−ΔFz` per
+/// `Fy`, which for a roll centre at height `h` over a half track `t/2` is `h / (t/2)`
+/// (Milliken & Milliken, Race Car Vehicle Dynamics, 1995, ch. 17). The K&C value comes from
+/// the compliance crate's rig (`AxleKc::roll_centre_height_m`, bushings deflecting).
+#[test]
+fn jacking_of_the_full_model_is_the_force_based_roll_centre() {
+    let e = evaluate(SEDAN).expect("evaluates");
+    let model = dynamics_model(&e.resolved).expect("builds");
+    // (py, dPy/ds, dPz/ds) of a corner's contact point at design.
+    let contact = |i: usize| {
+        let k = &model.corners[i].kinematics;
+        let (y, c) = (
             k.wheel_centre_m[1].eval(0.0),
             k.contact_from_centre_m[1].eval(0.0),
         );
-        let (z, z_contact) = (
+        let (z, cz) = (
             k.wheel_centre_m[2].eval(0.0),
             k.contact_from_centre_m[2].eval(0.0),
         );
-        (y.0 + y_contact.0) * (y.1 + y_contact.1) / (z.1 + z_contact.1)
+        (y.0 + c.0, y.1 + c.1, z.1 + cz.1)
     };
-    let (hf, hr) = (
-        roll_centre(&model.corners[0]),
-        roll_centre(&model.corners[2]),
-    );
-    // Measured 68.6 and 85.0 mm.
-    assert!(
-        (hf - 0.0686).abs() < 1e-3 && (hr - 0.0850).abs() < 1e-3,
-        "{hf} {hr}"
-    );
-    let mut p = e
-        .params
-        .with_roll_centres(
-            kandc_vehicle::params::sprung_cg_height_m(&e.resolved),
-            hf,
-            hr,
-            e.resolved.vehicle.body.roll_inertia_kg_m2,
-        )
-        .expect("roll axis");
-    p.aligning_moment_in_yaw = true;
-    (model, p)
+    for (left, kc, kinematic_mm) in [(0, &e.kc.front, 68.6), (2, &e.kc.rear, 85.0)] {
+        let (py, dpy, dpz) = contact(left);
+        let fy = 1000.0;
+        let dfz = -fy * dpy / dpz;
+        let h = -dfz / fy * py;
+        assert!(
+            (h - kc.roll_centre_height_m).abs() < 1e-5,
+            "jacking {h:.6e} m vs rig {:.6e} m",
+            kc.roll_centre_height_m
+        );
+        // The rig's force-based centres lie above the rigid linkage's kinematic ones (68.6
+        // and 85.0 mm): the bushings deflect under the lateral force.
+        assert!(kc.roll_centre_height_m > kinematic_mm * 1e-3 + 1e-3);
+        // Mirror symmetry: the right wheel jacks about the same centre.
+        let (py_r, dpy_r, dpz_r) = contact(left + 1);
+        assert!((py_r * dpy_r / dpz_r - h).abs() < 1e-9);
+    }
 }
 
 #[test]
@@ -163,8 +170,8 @@ fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
     };
     let st = steady_state(&model, u, ay, &options).expect("steady");
     let gain = st.yaw_rate_rad_per_s / st.pinion_rad;
-    // Measured -0.50 % (see `sedan_with_linear_assumptions` for each step); roll 0.2655 deg
-    // against the linear 0.2570 deg (+3.3 %).
+    // Measured -0.45 % (see `sedan_with_linear_assumptions` for each step); roll 0.2566 deg
+    // against the linear 0.2488 deg (+3.1 %).
     assert!(
         (gain / linear_gain - 1.0).abs() < 0.02,
         "full {gain:.6} vs linear {linear_gain:.6}"
@@ -213,8 +220,8 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
         panic!("a sweep gives sweep metrics");
     };
     let full = v.objectives;
-    // Measured (full against linear): f1 -0.9 %, f2 +0.9 %, f3 -3.9 %, f4 +2.4 %, f5 +2.4 %,
-    // f6 +4.8 %. The aim of 2 % holds for f1 and f2 (the gains at 0.5 Hz); the yaw peak, its
+    // Measured (full against linear): f1 -0.9 %, f2 +0.8 %, f3 -4.8 %, f4 +2.7 %, f5 +2.1 %,
+    // f6 +5.2 %. The aim of 2 % holds for f1 and f2 (the gains at 0.5 Hz); the yaw peak, its
     // frequency and the delays differ by more, not traced further here (the full model has
     // degrees of freedom the linear one lacks: wheel hop, heave, pitch, the pinion's inertia on
     // the column). The bounds
