@@ -216,28 +216,86 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
         ..SimulationOptions::default()
     };
     let h = simulate(&model, &init, &mut run.driver, &options).expect("runs");
-    let kandc_dynamics::Metrics::Sweep(v) = m.metrics(&info, &[h]).expect("metrics") else {
-        panic!("a sweep gives sweep metrics");
+    // The linear model through the same estimator: its state space discretised exactly
+    // (first-order hold, `kandc_handling3dof::sim::Discrete`) at the full record's step, driven
+    // by the full model's own record of the input (the pinion angle, so the column's
+    // dynamics are outside both), sampled into a history and read by the same swept-sine
+    // metrics (resampling, Welch H1, f1...f6).
+    let dt = h[1].observation.time_s - h[0].observation.time_s;
+    assert!(
+        h.windows(2)
+            .all(|w| (w[1].observation.time_s - w[0].observation.time_s - dt).abs() < 1e-9)
+    );
+    let ss = kandc_handling3dof::StateSpace::new(&p).expect("state space");
+    let u: Vec<f64> = h.iter().map(|s| s.observation.steering_wheel_rad).collect();
+    let y = kandc_handling3dof::sim::Discrete::new(&ss, dt)
+        .expect("discretised")
+        .simulate(&ss, &u);
+    // The lateral accelerations are not the same quantity: the linear model's `V (β' + r)` is
+    // the roll axis point's under the centre of mass, the full model records the sprung mass
+    // centre's, `e` above the roll axis, which the roll also moves: `a_y − e φ''` (φ'' by
+    // the central second difference of the linear roll record).
+    let e = p.sprung_height_above_roll_axis_m;
+    let linear_history = |sprung_centre: bool| -> Vec<kandc_dynamics::Sample> {
+        (0..h.len())
+            .map(|k| {
+                let c = k.clamp(1, h.len() - 2);
+                let roll_acc = (y[c + 1][1] - 2.0 * y[c][1] + y[c - 1][1]) / (dt * dt);
+                kandc_dynamics::Sample {
+                    observation: Observation {
+                        time_s: h[k].observation.time_s,
+                        steering_wheel_rad: u[k],
+                        yaw_rate_rad_per_s: y[k][0],
+                        roll_rad: y[k][1],
+                        lat_acc_m_per_s2: y[k][3] - if sprung_centre { e * roll_acc } else { 0.0 },
+                        ..Observation::default()
+                    },
+                    sideslip_rad: y[k][2],
+                    ..kandc_dynamics::Sample::default()
+                }
+            })
+            .collect()
     };
-    let full = v.objectives;
-    // Measured (full against linear): f1 -0.9 %, f2 +0.8 %, f3 -4.8 %, f4 +2.7 %, f5 +2.1 %,
-    // f6 +5.2 %. The aim of 2 % holds for f1 and f2 (the gains at 0.5 Hz); the yaw peak, its
-    // frequency and the delays differ by more, not traced further here (the full model has
-    // degrees of freedom the linear one lacks: wheel hop, heave, pitch, the pinion's inertia on
-    // the column). The bounds
-    // hold the measured gaps so that a regression shows.
-    let pairs = [
-        (full.f1, linear.f1, 0.02),
-        (full.f2, linear.f2, 0.02),
-        (full.f3, linear.f3, 0.055),
-        (full.f4, linear.f4, 0.04),
-        (full.f5, linear.f5, 0.04),
-        (full.f6, linear.f6, 0.065),
-    ];
-    for (k, (f, l, bound)) in pairs.into_iter().enumerate() {
+    let objectives_of = |history: Vec<kandc_dynamics::Sample>| {
+        let kandc_dynamics::Metrics::Sweep(v) = m.metrics(&info, &[history]).expect("metrics")
+        else {
+            panic!("a sweep gives sweep metrics");
+        };
+        v.objectives.as_array()
+    };
+    let linear_h1 = objectives_of(linear_history(false));
+    let linear_h1_sprung = objectives_of(linear_history(true));
+    let full = objectives_of(h);
+    // (a) The estimator on the linear model (H1 of the swept sine against the analytic
+    // response): measured f1...f6 +0.005, +0.003, -0.27, -0.14, -0.22, -0.11 %.
+    for (k, (h1, analytic)) in linear_h1.into_iter().zip(linear.as_array()).enumerate() {
+        assert!(
+            (h1 / analytic - 1.0).abs() < 0.005,
+            "f{}: linear H1 {h1:.6} vs analytic {analytic:.6}",
+            k + 1
+        );
+    }
+    // (b) The models through the same estimator and the same output (full against linear
+    // H1, sprung-centre lateral acceleration): measured f1 -0.91 %, f2 +3.07 %, f3 -4.49 %,
+    // f4 +2.87 %, f5 -0.56 %, f6 +3.27 % (against the analytic response with the linear
+    // model's own `a_y`, as before: -0.90, +0.79, -4.75, +2.73, +2.11, +5.23 %). The sprung
+    // centre's `e φ''` is 2.2 % of `a_y` at 0.5 Hz: it moved f2 and f6 by that much and f5
+    // by 2.7 %. f2's +3.1 % is the steady roll's (+3.1 %,
+    // `small_amplitude_steady_yaw_gain_agrees_with_the_linear_model`). The yaw peak is
+    // 4.5 % lower and 2.9 % higher in frequency in the full model, which the yaw inertias
+    // (3016.6 kg m² both), roll inertias (405.9 about the sprung centre, 503.4 about the
+    // roll axis: the same by the parallel axes), roll damping (1257.4 and 1570.2 N m s/rad
+    // both) and the estimator (a) do not explain. The bounds hold the measured gaps.
+    let bounds = [0.02, 0.035, 0.05, 0.035, 0.02, 0.04];
+    for (k, ((f, l), bound)) in full
+        .into_iter()
+        .zip(linear_h1_sprung)
+        .zip(bounds)
+        .enumerate()
+    {
         assert!(
             (f / l - 1.0).abs() < bound,
-            "f{}: full {f:.6} vs linear {l:.6}",
+            "f{}: full {f:.6} vs linear {l:.6} (both H1)",
             k + 1
         );
     }
