@@ -60,7 +60,7 @@ use crate::state::{N_STATE, State, ix};
 const SLIP_SPEED_FLOOR_M_PER_S: f64 = 0.5;
 /// Smoothing rate of the brake torque's sign, rad/s.
 const BRAKE_SMOOTHING_RAD_PER_S: f64 = 0.1;
-/// Most steps of the compliance fixed point of the slips that do not lag.
+/// Most steps of the fixed point of the compliance deflections and the tyre forces.
 const COMPLIANCE_ITERATIONS: usize = 20;
 /// Largest change of a tyre load (N or N m) at which the compliance fixed point stops.
 const COMPLIANCE_TOLERANCE_N: f64 = 1e-6;
@@ -349,15 +349,17 @@ pub(crate) fn derivative(
     // alike; exact in two steps when tyre and compliance are linear. One plain step
     // (`F = g(F)`) would leave an error of the order of the compliance factor `C s` (0.3 on the
     // sedan's front axle).
-    if full && pass.iter().any(|pp| !(pp.lag.0 && pp.lag.1)) {
+    // A relaxed slip is a state, but the inclination deflection still changes the force at
+    // that slip (camber thrust), so relaxed wheels take part too: otherwise the deflection
+    // would follow from forces without the camber increment and a steady turn would differ
+    // with and without relaxation (by 1.1 % in yaw gain on the sedan).
+    if full {
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
+        let mut change = f64::INFINITY;
         for _ in 0..COMPLIANCE_ITERATIONS {
-            let mut change = 0.0_f64;
+            change = 0.0_f64;
             for (i, c) in model.corners.iter().enumerate() {
                 let pp = &pass[i];
-                if pp.lag.0 && pp.lag.1 {
-                    continue;
-                }
                 let mut deflected = *pp;
                 deflected.delta += deflections[i][0];
                 deflected.lean += deflections[i][1];
@@ -386,6 +388,13 @@ pub(crate) fn derivative(
             if change <= COMPLIANCE_TOLERANCE_N {
                 break;
             }
+        }
+        if change > COMPLIANCE_TOLERANCE_N {
+            return Err(DynamicsError::ComplianceNotConverged {
+                time_s,
+                change_n: change,
+                iterations: COMPLIANCE_ITERATIONS,
+            });
         }
     }
 
@@ -417,23 +426,15 @@ pub(crate) fn derivative(
         pp.lean += dfl[1];
         let (alpha_k, kappa_k, gamma_t, vcx, h, l) = slips(pp, spin);
         let (mut fx_w, mut fy_w, mut mz) = pp.forces;
-        if full && !(pp.lag.0 && pp.lag.1) {
-            // A slip that does not lag sees the deflected wheel: evaluate again.
+        if full {
+            // The deflected wheel: a slip that does not lag sees it, and the inclination
+            // deflection changes the force at a relaxed slip too; evaluate again.
             let kappa = if pp.lag.0 { x[ix::KAPPA + i] } else { kappa_k };
             let alpha = if pp.lag.1 { x[ix::ALPHA + i] } else { alpha_k };
             (fx_w, fy_w, mz) =
                 tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, vcx).map_err(tyre_err)?;
             pp.kappa = kappa;
             pp.alpha = alpha;
-        } else if full && pp.fz > 0.0 {
-            // One fixed-point step for the inclination deflection: dFy = Kyγ dγ.
-            let kyg = c.wheel.tyre.camber_stiffness(pp.fz)
-                - c.wheel.added_camber_stiffness_per_load * pp.fz;
-            let dfy = kyg * (gamma_t - pp.gamma_t);
-            fy_w += dfy;
-            if let AligningMoment::PneumaticTrail { trail_m } = c.wheel.aligning {
-                mz -= trail_m * dfy;
-            }
         }
         // First-order relaxation (Pacejka 2012, ch. 7; the rate form of
         // `kandc_tyre::RelaxedSlip`): σ dκ'/dt = |Vx| (κ − κ').

@@ -49,6 +49,19 @@ pub enum DynamicsError {
         message: String,
     },
 
+    /// The fixed point of the compliance deflections and the tyre forces did not converge.
+    #[error(
+        "the compliance fixed point did not converge at t = {time_s:.6e} s: the loads still moved by {change_n:.6e} N after {iterations} iterations"
+    )]
+    ComplianceNotConverged {
+        /// Time, s.
+        time_s: f64,
+        /// The largest change of a tyre load in the last iteration, N (N m for `Mz`).
+        change_n: f64,
+        /// Iterations made.
+        iterations: usize,
+    },
+
     /// The static equilibrium (the initial state) was not found.
     #[error("no static equilibrium: residual {residual:.6e} after {iterations} Newton iterations")]
     NoEquilibrium {

@@ -301,6 +301,38 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
     }
 }
 
+/// At a steady state the relaxed slips equal the kinematic ones (`σ dα'/dt = |Vx| (α − α')`
+/// at rest in α'), so relaxation must not change a steady turn: the plain sedan at 0.5 m/s²
+/// and 100 km/h with relaxation on and off.
+#[test]
+fn relaxation_does_not_change_a_steady_turn() {
+    let e = evaluate(SEDAN).expect("evaluates");
+    let model = dynamics_model(&e.resolved).expect("builds");
+    let u = e.params.speed_m_per_s;
+    let turn = |relaxation: bool| {
+        let options = SteadyOptions {
+            simulation: SimulationOptions {
+                relaxation,
+                ..SimulationOptions::default()
+            },
+            tolerance: 1e-5,
+            ..SteadyOptions::default()
+        };
+        let st = steady_state(&model, u, 0.5, &options).expect("steady");
+        (
+            st.yaw_rate_rad_per_s / st.pinion_rad,
+            st.last.observation.roll_rad,
+        )
+    };
+    let (on, off) = (turn(true), turn(false));
+    eprintln!(100.0 * (on.0 / off.0 - 1.0), 100.0 * (on.1 / off.1 - 1.0));
+    assert!(
+        (on.0 / off.0 - 1.0).abs() < 1e-3,
+        "yaw gain {on:?} vs {off:?}"
+    );
+    assert!((on.1 / off.1 - 1.0).abs() < 1e-3, "roll {on:?} vs {off:?}");
+}
+
 /// One period of a sine at 0.5 Hz from t = 0.5 s: a lane change's steering.
 struct LaneChange(f64);
 impl Driver for LaneChange {
