@@ -62,18 +62,27 @@
 //! | unsprung masses (595 kg of the sedan's 1662 kg): their lateral inertia acts at the wheel centres, above the roll centres, and rolls the body | 5.6 % | the full model rolls 0.286 deg, the linear 0.158 deg |
 //! | tyre vertical stiffness in series with the suspension (the linear roll stiffness is the rig's, wheel centres held) | 0.1 % | 10 % |
 //! | the aligning moments acting on the car (the paper's linear model has them only through the compliance steer) | 3.0 % | — |
-//! | roll axis: the lateral forces enter the body through the rigid linkage's contact paths (kinematic roll centres 69 / 85 mm), the linear model's roll centres are the K&C's force-based ones (71 / 96 mm) | 0.6 % | 3 % |
 //! | tyre load sensitivity | second order: the left and right tyres' changes cancel | — |
 //!
-//! With all four imposed the steady yaw gain agrees to 0.5 % and the roll to 3.3 % (the
+//! The roll axis is not among them: the builder in `kandc-vehicle` sets each contact point's
+//! lateral path so that the jacking of its lateral force is the K&C's force-based roll
+//! centre, the one the linear model takes.
+//! With the three imposed the steady yaw gain agrees to 0.45 % and the roll to 3.1 % (the
 //! model's tyre loads act at the contact points, whose paths curve; the rig that gives the
-//! linear roll stiffness holds the wheel centres); from the swept sine f1 and f2 (the gains
-//! at 0.5 Hz) agree to 0.9 %, the yaw peak f3, its frequency f4 and the delays f5, f6 to 3.9,
-//! 2.4, 2.4 and 4.8 %. Relaxation is a fifth
-//! difference: the tyres' lag (0.5 m of relaxation length at 100 km/h) raises the yaw peak
-//! f3 by 34 % and the lag f5 by 6 %.
-//! With relaxation off, each wheel's compliance deflection and its tyre forces are solved
-//! together as a fixed point (a slip that does not lag sees the deflected wheel).
+//! linear roll stiffness holds the wheel centres). f1…f6 are compared with the linear model
+//! simulated on the same input record and read by the same swept-sine H1 estimate (which
+//! on the linear model is within 0.3 % of its analytic response), with the linear model's
+//! lateral acceleration taken at the sprung mass centre as this model records it
+//! (`a_y − e φ''`, `e` the centre's height above the roll axis: 2.2 % of `a_y` at 0.5 Hz):
+//! f1 −0.9 %, f2 +3.1 % (the roll's difference), f3 −4.5 %, f4 +2.9 %, f5 −0.6 %,
+//! f6 +3.3 %. The yaw peak's gap (lower and at a higher frequency here) is not explained
+//! by the yaw and roll inertias or the roll damping, which agree.
+//! Relaxation is a fourth difference: the tyres' lag (0.5 m of relaxation length at
+//! 100 km/h) raises the yaw peak f3 by 34 % and the lag f5 by 6 %; a steady turn is the
+//! same with and without it (to 1e-9).
+//! Each wheel's compliance deflection and its tyre forces are solved together as a fixed
+//! point (a slip that does not lag sees the deflected wheel, a relaxed one the deflected
+//! inclination); one that does not converge is [`DynamicsError::ComplianceNotConverged`].
 //!
 //! # Units and conventions
 //!

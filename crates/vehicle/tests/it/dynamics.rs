@@ -325,12 +325,13 @@ fn relaxation_does_not_change_a_steady_turn() {
         )
     };
     let (on, off) = (turn(true), turn(false));
-    eprintln!(100.0 * (on.0 / off.0 - 1.0), 100.0 * (on.1 / off.1 - 1.0));
+    // Measured 1e-9 relative in both (it was -1.14 % in yaw gain while the inclination
+    // deflection of a relaxed wheel followed from forces without its camber increment).
     assert!(
-        (on.0 / off.0 - 1.0).abs() < 1e-3,
+        (on.0 / off.0 - 1.0).abs() < 1e-6,
         "yaw gain {on:?} vs {off:?}"
     );
-    assert!((on.1 / off.1 - 1.0).abs() < 1e-3, "roll {on:?} vs {off:?}");
+    assert!((on.1 / off.1 - 1.0).abs() < 1e-6, "roll {on:?} vs {off:?}");
 }
 
 /// One period of a sine at 0.5 Hz from t = 0.5 s: a lane change's steering.
