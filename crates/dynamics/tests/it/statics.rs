@@ -68,3 +68,45 @@ fn straight_running_at_constant_speed_stays_straight() {
     assert_relative_eq!(last.speed_m_per_s, 25.0 * pitch.cos(), max_relative = 1e-9);
     assert_relative_eq!(last.x_m - st.x[0], 250.0, max_relative = 1e-9);
 }
+
+/// A wheel whose compliance steer feeds its own lateral force back with a loop gain above
+/// one, `C Kα > 1` (left wheel: steer positive left per Fy positive left; `Kα` about
+/// 48 kN/rad at 4 kN here, `C` 1e-4 rad/N, a gain of about 5), has no deflection that the
+/// fixed point of deflection and force can settle on: the run stops with the typed error
+/// instead of carrying on with unconverged forces.
+#[test]
+fn a_compliance_loop_gain_above_one_is_a_typed_error() {
+    let run = |steer_per_n: f64| {
+        let mut model = crate::common::vehicle();
+        for c in &mut model.corners {
+            c.compliance = kandc_dynamics::model::ComplianceMap::constant([
+                [0.0, steer_per_n, 0.0],
+                [0.0; 3],
+                [0.0; 3],
+                [0.0; 3],
+            ]);
+        }
+        let st = kandc_dynamics::initial_state(&model, 20.0).expect("equilibrium");
+        let controls = kandc_dynamics::Controls {
+            steering_wheel_rad: 0.2,
+            ..kandc_dynamics::Controls::default()
+        };
+        let options = kandc_dynamics::SimulationOptions {
+            duration_s: 1.0,
+            relaxation: false,
+            ..kandc_dynamics::SimulationOptions::default()
+        };
+        kandc_dynamics::simulate(&model, &st, &mut crate::common::Hold(controls), &options)
+    };
+    // The same compliance turned against the force (a loop gain of about −5) settles.
+    let stable = run(-1e-4);
+    assert!(stable.is_ok(), "{:?}", stable.as_ref().err());
+    let r = run(1e-4);
+    assert!(
+        matches!(
+            r,
+            Err(kandc_dynamics::DynamicsError::ComplianceNotConverged { .. })
+        ),
+        "{r:?}"
+    );
+}
