@@ -388,9 +388,9 @@ fn exact_compliance_and_the_compliance_matrices_agree_on_a_lane_change() {
         .zip(&solved)
         .map(|(a, b)| (a.observation.yaw_rate_rad_per_s - b.observation.yaw_rate_rad_per_s).abs())
         .fold(0.0, f64::max);
-    // Measured: peak yaw rate 0.2800 rad/s with the matrices, 0.2785 exact (+0.57 %), peak
-    // lateral acceleration 6.851 vs 6.836 m/s^2, the largest yaw-rate difference 0.0030 rad/s
-    // (1.1 % of the peak), the lateral offsets after 4 s 2.9 cm apart (of 4.7 m). The matrices
+    // Measured: peak yaw rate 0.1839 rad/s with the matrices, 0.1835 exact (+0.19 %), peak
+    // lateral acceleration 4.687 vs 4.684 m/s^2, the largest yaw-rate difference 0.0005 rad/s
+    // (0.29 % of the peak), the lateral offsets after 4 s 0.7 cm apart (of 3.0 m). The matrices
     // are the tangent at design; the exact solve follows the bushings' and springs' geometric
     // non-linearity under the combined loads of both wheels.
     assert!(max_dr < 0.02 * pe, "{max_dr}");
