@@ -50,7 +50,8 @@ impl Driver for Hold {
 /// | unsprung mass 40 kg (the rest moved into the body) | −4.2 % | 0.294 / 0.249 deg |
 /// | … and tyres 20× stiffer vertically | −4.1 % | 0.266 / 0.249 deg |
 /// | … and the aligning moments in the yaw balance of the linear model | −1.1 % | 0.266 / 0.249 deg |
-/// | … and the linear model's roll axis through the full model's roll centres | −0.5 % | 0.266 / 0.257 deg |
+/// | … and the contact paths set to the K&C's force-based roll centres (the builder's own) | −0.45 % | 0.257 / 0.249 deg |
+/// | … and the wheels' spin inertia a tenth (0.095 kg m²), a 0.2 ms step | −0.01 % | 0.250 / 0.249 deg |
 ///
 /// Each step, and why it belongs to the comparison:
 /// - Unsprung mass: the linear model has none that moves; the sedan's 595 kg (36 % of the
@@ -66,12 +67,20 @@ impl Driver for Hold {
 ///   linear model's option puts them in its yaw balance (3.0 % of the gain).
 /// - Roll axis: nothing imposed; the full model's contact paths carry the K&C's force-based
 ///   roll centres (`jacking_of_the_full_model_is_the_force_based_roll_centre`).
+/// - Wheel spin: the linear model's wheels do not spin. In the full model the four wheels'
+///   spin momentum `4 I_w V / R` turned at the yaw rate `r = a_y / V` needs the roll moment
+///   `4 I_w a_y / R` (5.9 N m at 0.5 m/s², against the 199 N m of `m_s e a_y`: 3.0 % more
+///   roll; Milliken & Milliken, Race Car Vehicle Dynamics, 1995, ch. 17 on gyroscopic
+///   moments). A tenth of the spin inertia leaves 0.3 %; less would make the spin modes
+///   stiffer than a fine step follows.
 ///
 /// Tyre load sensitivity enters the small-amplitude gain at second order (the left and right
 /// tyres' stiffness changes cancel), and the camber thrust and compliance paths agree in sign
 /// and size (switching them off in both models moves the difference by 0.1 % and 0.9 %).
-/// What remains: the full model rolls 3.3 % more than the linear one (its tyre loads act at
-/// the contact points, whose paths curve, `Fz d²Pz/ds²`; the rig holds the wheel centres).
+/// The step that follows the tenfold faster spin modes of [`sedan_with_linear_assumptions`]
+/// (at the default 2 ms the results move by less than 0.02 % with the full spin inertia).
+const FINE_STEP_S: f64 = 0.0002;
+
 fn sedan_with_linear_assumptions() -> (
     kandc_dynamics::VehicleModel,
     kandc_handling3dof::VehicleParams,
@@ -100,6 +109,7 @@ fn sedan_with_linear_assumptions() -> (
         let rigid = c.kinematics.contact_from_centre_m[2].eval(0.0).0.abs();
         w.free_radius_m = rigid + (w.free_radius_m - rigid) / 20.0;
         w.vertical_stiffness_n_per_m *= 20.0;
+        w.spin_inertia_kg_m2 /= 10.0;
     }
     let mut p = e.params;
     p.aligning_moment_in_yaw = true;
@@ -164,20 +174,21 @@ fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
     let options = SteadyOptions {
         simulation: SimulationOptions {
             relaxation: false,
+            step_s: FINE_STEP_S,
             ..SimulationOptions::default()
         },
         ..SteadyOptions::default()
     };
     let st = steady_state(&model, u, ay, &options).expect("steady");
     let gain = st.yaw_rate_rad_per_s / st.pinion_rad;
-    // Measured -0.45 % (see `sedan_with_linear_assumptions` for each step); roll 0.2566 deg
-    // against the linear 0.2488 deg (+3.1 %).
+    // Measured -0.01 % (see `sedan_with_linear_assumptions` for each step); roll +0.58 %
+    // (0.2503 deg against the linear 0.2488 deg).
     assert!(
         (gain / linear_gain - 1.0).abs() < 0.02,
         "full {gain:.6} vs linear {linear_gain:.6}"
     );
     let roll = st.last.observation.roll_rad;
-    assert!((roll / phi - 1.0).abs() < 0.05, "{roll} vs {phi}");
+    assert!((roll / phi - 1.0).abs() < 0.02, "{roll} vs {phi}");
 }
 
 #[test]
@@ -213,6 +224,7 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
     let options = SimulationOptions {
         duration_s: run.duration_s,
         relaxation: false,
+        step_s: FINE_STEP_S,
         ..SimulationOptions::default()
     };
     let h = simulate(&model, &init, &mut run.driver, &options).expect("runs");
@@ -276,17 +288,17 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
         );
     }
     // (b) The models through the same estimator and the same output (full against linear
-    // H1, sprung-centre lateral acceleration): measured f1 -0.91 %, f2 +3.07 %, f3 -4.49 %,
-    // f4 +2.87 %, f5 -0.56 %, f6 +3.27 % (against the analytic response with the linear
-    // model's own `a_y`, as before: -0.90, +0.79, -4.75, +2.73, +2.11, +5.23 %). The sprung
-    // centre's `e φ''` is 2.2 % of `a_y` at 0.5 Hz: it moved f2 and f6 by that much and f5
-    // by 2.7 %. f2's +3.1 % is the steady roll's (+3.1 %,
-    // `small_amplitude_steady_yaw_gain_agrees_with_the_linear_model`). The yaw peak is
-    // 4.5 % lower and 2.9 % higher in frequency in the full model, which the yaw inertias
-    // (3016.6 kg m² both), roll inertias (405.9 about the sprung centre, 503.4 about the
-    // roll axis: the same by the parallel axes), roll damping (1257.4 and 1570.2 N m s/rad
-    // both) and the estimator (a) do not explain. The bounds hold the measured gaps.
-    let bounds = [0.02, 0.035, 0.05, 0.035, 0.02, 0.04];
+    // H1, sprung-centre lateral acceleration): measured f1 -0.19 %, f2 +0.35 %, f3 -2.83 %,
+    // f4 +1.40 %, f5 +0.39 %, f6 +1.78 %. The sprung centre's `e φ''` is 2.2 % of `a_y` at
+    // 0.5 Hz (against the analytic response with the linear model's own `a_y` f2 and f6 move
+    // by that much, f5 by 2.7 %). With the full spin inertia: -0.91, +3.07, -4.49, +2.87,
+    // -0.56, +3.27 % (the wheels' gyroscopic roll moment, `sedan_with_linear_assumptions`).
+    // What is left on the yaw peak f3 (-2.7 % extrapolated to wheels without spin inertia)
+    // is not in the yaw inertias (3016.6 kg m² both), the roll inertias (405.9 about the
+    // sprung centre, 503.4 about the roll axis: the same by the parallel axes), the roll
+    // damping (1257.4 and 1570.2 N m s/rad both), the estimator (a) or the wheel-centre
+    // compliance (without it f3 moves by 0.1 %); its bound holds the measured gap.
+    let bounds = [0.02, 0.02, 0.035, 0.02, 0.02, 0.02];
     for (k, ((f, l), bound)) in full
         .into_iter()
         .zip(linear_h1_sprung)
