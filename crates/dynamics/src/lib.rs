@@ -63,21 +63,20 @@
 //! | tyre vertical stiffness in series with the suspension (the linear roll stiffness is the rig's, wheel centres held) | 0.1 % | 10 % |
 //! | the aligning moments acting on the car (the paper's linear model has them only through the compliance steer) | 3.0 % | — |
 //! | tyre load sensitivity | second order: the left and right tyres' changes cancel | — |
+//! | the wheels' spin momentum `4 I_w V / R` turned at the yaw rate needs the roll moment `4 I_w a_y / R` (Milliken & Milliken, *Race Car Vehicle Dynamics*, 1995, ch. 17); the linear model's wheels do not spin | 0.45 % | 3.0 % |
 //!
 //! The roll axis is not among them: the builder in `kandc-vehicle` sets each contact point's
 //! lateral path so that the jacking of its lateral force is the K&C's force-based roll
 //! centre, the one the linear model takes.
-//! With the three imposed the steady yaw gain agrees to 0.45 % and the roll to 3.1 % (the
-//! model's tyre loads act at the contact points, whose paths curve; the rig that gives the
-//! linear roll stiffness holds the wheel centres). f1…f6 are compared with the linear model
-//! simulated on the same input record and read by the same swept-sine H1 estimate (which
-//! on the linear model is within 0.3 % of its analytic response), with the linear model's
-//! lateral acceleration taken at the sprung mass centre as this model records it
-//! (`a_y − e φ''`, `e` the centre's height above the roll axis: 2.2 % of `a_y` at 0.5 Hz):
-//! f1 −0.9 %, f2 +3.1 % (the roll's difference), f3 −4.5 %, f4 +2.9 %, f5 −0.6 %,
-//! f6 +3.3 %. The yaw peak's gap (lower and at a higher frequency here) is not explained
-//! by the yaw and roll inertias or the roll damping, which agree.
-//! Relaxation is a fourth difference: the tyres' lag (0.5 m of relaxation length at
+//! With these imposed (the spin inertia cut to a tenth) the steady yaw gain agrees to
+//! 0.01 % and the roll to 0.6 %. f1…f6 are compared with the linear model simulated on
+//! the same input record and read by the same swept-sine H1 estimate (which on the linear
+//! model is within 0.3 % of its analytic response), with the linear model's lateral
+//! acceleration taken at the sprung mass centre as this model records it (`a_y − e φ''`,
+//! `e` the centre's height above the roll axis: 2.2 % of `a_y` at 0.5 Hz): f1 −0.2 %,
+//! f2 +0.4 %, f3 −2.8 %, f4 +1.4 %, f5 +0.4 %, f6 +1.8 %. The yaw peak's gap (lower here)
+//! is not in the yaw and roll inertias or the roll damping, which agree.
+//! Relaxation is one more difference: the tyres' lag (0.5 m of relaxation length at
 //! 100 km/h) raises the yaw peak f3 by 34 % and the lag f5 by 6 %; a steady turn is the
 //! same with and without it (to 1e-9).
 //! Each wheel's compliance deflection and its tyre forces are solved together as a fixed
