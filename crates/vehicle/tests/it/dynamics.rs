@@ -50,7 +50,8 @@ impl Driver for Hold {
 /// | unsprung mass 40 kg (the rest moved into the body) | −4.2 % | 0.294 / 0.249 deg |
 /// | … and tyres 20× stiffer vertically | −4.1 % | 0.266 / 0.249 deg |
 /// | … and the aligning moments in the yaw balance of the linear model | −1.1 % | 0.266 / 0.249 deg |
-/// | … and the linear model's roll axis through the full model's roll centres | −0.5 % | 0.266 / 0.257 deg |
+/// | … and the contact paths set to the K&C's force-based roll centres (the builder's own) | −0.45 % | 0.257 / 0.249 deg |
+/// | … and the wheels' spin inertia a tenth (0.095 kg m²), a 0.2 ms step | −0.01 % | 0.250 / 0.249 deg |
 ///
 /// Each step, and why it belongs to the comparison:
 /// - Unsprung mass: the linear model has none that moves; the sedan's 595 kg (36 % of the
@@ -64,18 +65,22 @@ impl Driver for Hold {
 /// - Aligning moments: the full model's `Mz` act on the car; the paper's linear model
 ///   (`aligning_moment_in_yaw = false`) has them only through the compliance steer. The
 ///   linear model's option puts them in its yaw balance (3.0 % of the gain).
-/// - Roll axis: the full model's lateral forces enter the body through the rigid linkage's
-///   contact-point path (kinematic roll centres, 69 mm front and 85 mm rear); the K&C's
-///   roll centres are force-based and include the bushings' compliance (71 and 96 mm), which
-///   the full model's compliance (steer, inclination and wheel-centre x, y per force) does not
-///   carry. The linear model takes here the full model's roll centres (0.6 % of the gain, 3 %
-///   of the roll).
+/// - Roll axis: nothing imposed; the full model's contact paths carry the K&C's force-based
+///   roll centres (`jacking_of_the_full_model_is_the_force_based_roll_centre`).
+/// - Wheel spin: the linear model's wheels do not spin. In the full model the four wheels'
+///   spin momentum `4 I_w V / R` turned at the yaw rate `r = a_y / V` needs the roll moment
+///   `4 I_w a_y / R` (5.9 N m at 0.5 m/s², against the 199 N m of `m_s e a_y`: 3.0 % more
+///   roll; Milliken & Milliken, Race Car Vehicle Dynamics, 1995, ch. 17 on gyroscopic
+///   moments). A tenth of the spin inertia leaves 0.3 %; less would make the spin modes
+///   stiffer than a fine step follows.
 ///
 /// Tyre load sensitivity enters the small-amplitude gain at second order (the left and right
 /// tyres' stiffness changes cancel), and the camber thrust and compliance paths agree in sign
 /// and size (switching them off in both models moves the difference by 0.1 % and 0.9 %).
-/// What remains: the full model rolls 3.3 % more than the linear one (its tyre loads act at
-/// the contact points, whose paths curve, `Fz d²Pz/ds²`; the rig holds the wheel centres).
+/// The step that follows the tenfold faster spin modes of [`sedan_with_linear_assumptions`]
+/// (at the default 2 ms the results move by less than 0.02 % with the full spin inertia).
+const FINE_STEP_S: f64 = 0.0002;
+
 fn sedan_with_linear_assumptions() -> (
     kandc_dynamics::VehicleModel,
     kandc_handling3dof::VehicleParams,
@@ -104,42 +109,54 @@ fn sedan_with_linear_assumptions() -> (
         let rigid = c.kinematics.contact_from_centre_m[2].eval(0.0).0.abs();
         w.free_radius_m = rigid + (w.free_radius_m - rigid) / 20.0;
         w.vertical_stiffness_n_per_m *= 20.0;
+        w.spin_inertia_kg_m2 /= 10.0;
     }
-    // The kinematic roll centre: where the normal to the contact point's path in the front
-    // view meets the car's centre plane, `h = (t/2) (dy/ds) / (dz/ds)` (Dixon, Suspension
-    // Geometry and Computation, ch. 6), from the full model's own maps (left wheels).
-    let roll_centre = |c: &kandc_dynamics::model::Corner| {
-        let k = &c.kinematics;
-        let (y, y_contact) = (
+    let mut p = e.params;
+    p.aligning_moment_in_yaw = true;
+    (model, p)
+}
+
+/// The jacking of the full model against the K&C rig's force-based roll centre. Static check
+/// by virtual work on the model's own maps (left wheel, design travel): a lateral force `Fy`
+/// at the contact point `P(s)` and a vertical force `ΔFz` leave the travel in equilibrium
+/// when `Fy dPy/ds + ΔFz dPz/ds = 0`; the body then carries the vertical force `−ΔFz` per
+/// `Fy`, which for a roll centre at height `h` over a half track `t/2` is `h / (t/2)`
+/// (Milliken & Milliken, Race Car Vehicle Dynamics, 1995, ch. 17). The K&C value comes from
+/// the compliance crate's rig (`AxleKc::roll_centre_height_m`, bushings deflecting).
+#[test]
+fn jacking_of_the_full_model_is_the_force_based_roll_centre() {
+    let e = evaluate(SEDAN).expect("evaluates");
+    let model = dynamics_model(&e.resolved).expect("builds");
+    // (py, dPy/ds, dPz/ds) of a corner's contact point at design.
+    let contact = |i: usize| {
+        let k = &model.corners[i].kinematics;
+        let (y, c) = (
             k.wheel_centre_m[1].eval(0.0),
             k.contact_from_centre_m[1].eval(0.0),
         );
-        let (z, z_contact) = (
+        let (z, cz) = (
             k.wheel_centre_m[2].eval(0.0),
             k.contact_from_centre_m[2].eval(0.0),
         );
-        (y.0 + y_contact.0) * (y.1 + y_contact.1) / (z.1 + z_contact.1)
+        (y.0 + c.0, y.1 + c.1, z.1 + cz.1)
     };
-    let (hf, hr) = (
-        roll_centre(&model.corners[0]),
-        roll_centre(&model.corners[2]),
-    );
-    // Measured 68.6 and 85.0 mm.
-    assert!(
-        (hf - 0.0686).abs() < 1e-3 && (hr - 0.0850).abs() < 1e-3,
-        "{hf} {hr}"
-    );
-    let mut p = e
-        .params
-        .with_roll_centres(
-            kandc_vehicle::params::sprung_cg_height_m(&e.resolved),
-            hf,
-            hr,
-            e.resolved.vehicle.body.roll_inertia_kg_m2,
-        )
-        .expect("roll axis");
-    p.aligning_moment_in_yaw = true;
-    (model, p)
+    for (left, kc, kinematic_mm) in [(0, &e.kc.front, 68.6), (2, &e.kc.rear, 85.0)] {
+        let (py, dpy, dpz) = contact(left);
+        let fy = 1000.0;
+        let dfz = -fy * dpy / dpz;
+        let h = -dfz / fy * py;
+        assert!(
+            (h - kc.roll_centre_height_m).abs() < 1e-5,
+            "jacking {h:.6e} m vs rig {:.6e} m",
+            kc.roll_centre_height_m
+        );
+        // The rig's force-based centres lie above the rigid linkage's kinematic ones (68.6
+        // and 85.0 mm): the bushings deflect under the lateral force.
+        assert!(kc.roll_centre_height_m > kinematic_mm * 1e-3 + 1e-3);
+        // Mirror symmetry: the right wheel jacks about the same centre.
+        let (py_r, dpy_r, dpz_r) = contact(left + 1);
+        assert!((py_r * dpy_r / dpz_r - h).abs() < 1e-9);
+    }
 }
 
 #[test]
@@ -157,20 +174,21 @@ fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
     let options = SteadyOptions {
         simulation: SimulationOptions {
             relaxation: false,
+            step_s: FINE_STEP_S,
             ..SimulationOptions::default()
         },
         ..SteadyOptions::default()
     };
     let st = steady_state(&model, u, ay, &options).expect("steady");
     let gain = st.yaw_rate_rad_per_s / st.pinion_rad;
-    // Measured -0.50 % (see `sedan_with_linear_assumptions` for each step); roll 0.2655 deg
-    // against the linear 0.2570 deg (+3.3 %).
+    // Measured -0.01 % (see `sedan_with_linear_assumptions` for each step); roll +0.58 %
+    // (0.2503 deg against the linear 0.2488 deg).
     assert!(
         (gain / linear_gain - 1.0).abs() < 0.02,
         "full {gain:.6} vs linear {linear_gain:.6}"
     );
     let roll = st.last.observation.roll_rad;
-    assert!((roll / phi - 1.0).abs() < 0.05, "{roll} vs {phi}");
+    assert!((roll / phi - 1.0).abs() < 0.02, "{roll} vs {phi}");
 }
 
 #[test]
@@ -206,34 +224,126 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
     let options = SimulationOptions {
         duration_s: run.duration_s,
         relaxation: false,
+        step_s: FINE_STEP_S,
         ..SimulationOptions::default()
     };
     let h = simulate(&model, &init, &mut run.driver, &options).expect("runs");
-    let kandc_dynamics::Metrics::Sweep(v) = m.metrics(&info, &[h]).expect("metrics") else {
-        panic!("a sweep gives sweep metrics");
+    // The linear model through the same estimator: its state space discretised exactly
+    // (first-order hold, `kandc_handling3dof::sim::Discrete`) at the full record's step, driven
+    // by the full model's own record of the input (the pinion angle, so the column's
+    // dynamics are outside both), sampled into a history and read by the same swept-sine
+    // metrics (resampling, Welch H1, f1...f6).
+    let dt = h[1].observation.time_s - h[0].observation.time_s;
+    assert!(
+        h.windows(2)
+            .all(|w| (w[1].observation.time_s - w[0].observation.time_s - dt).abs() < 1e-9)
+    );
+    let ss = kandc_handling3dof::StateSpace::new(&p).expect("state space");
+    let u: Vec<f64> = h.iter().map(|s| s.observation.steering_wheel_rad).collect();
+    let y = kandc_handling3dof::sim::Discrete::new(&ss, dt)
+        .expect("discretised")
+        .simulate(&ss, &u);
+    // The lateral accelerations are not the same quantity: the linear model's `V (β' + r)` is
+    // the roll axis point's under the centre of mass, the full model records the sprung mass
+    // centre's, `e` above the roll axis, which the roll also moves: `a_y − e φ''` (φ'' by
+    // the central second difference of the linear roll record).
+    let e = p.sprung_height_above_roll_axis_m;
+    let linear_history = |sprung_centre: bool| -> Vec<kandc_dynamics::Sample> {
+        (0..h.len())
+            .map(|k| {
+                let c = k.clamp(1, h.len() - 2);
+                let roll_acc = (y[c + 1][1] - 2.0 * y[c][1] + y[c - 1][1]) / (dt * dt);
+                kandc_dynamics::Sample {
+                    observation: Observation {
+                        time_s: h[k].observation.time_s,
+                        steering_wheel_rad: u[k],
+                        yaw_rate_rad_per_s: y[k][0],
+                        roll_rad: y[k][1],
+                        lat_acc_m_per_s2: y[k][3] - if sprung_centre { e * roll_acc } else { 0.0 },
+                        ..Observation::default()
+                    },
+                    sideslip_rad: y[k][2],
+                    ..kandc_dynamics::Sample::default()
+                }
+            })
+            .collect()
     };
-    let full = v.objectives;
-    // Measured (full against linear): f1 -0.9 %, f2 +0.9 %, f3 -3.9 %, f4 +2.4 %, f5 +2.4 %,
-    // f6 +4.8 %. The aim of 2 % holds for f1 and f2 (the gains at 0.5 Hz); the yaw peak, its
-    // frequency and the delays differ by more, not traced further here (the full model has
-    // degrees of freedom the linear one lacks: wheel hop, heave, pitch, the pinion's inertia on
-    // the column). The bounds
-    // hold the measured gaps so that a regression shows.
-    let pairs = [
-        (full.f1, linear.f1, 0.02),
-        (full.f2, linear.f2, 0.02),
-        (full.f3, linear.f3, 0.055),
-        (full.f4, linear.f4, 0.04),
-        (full.f5, linear.f5, 0.04),
-        (full.f6, linear.f6, 0.065),
-    ];
-    for (k, (f, l, bound)) in pairs.into_iter().enumerate() {
+    let objectives_of = |history: Vec<kandc_dynamics::Sample>| {
+        let kandc_dynamics::Metrics::Sweep(v) = m.metrics(&info, &[history]).expect("metrics")
+        else {
+            panic!("a sweep gives sweep metrics");
+        };
+        v.objectives.as_array()
+    };
+    let linear_h1 = objectives_of(linear_history(false));
+    let linear_h1_sprung = objectives_of(linear_history(true));
+    let full = objectives_of(h);
+    // (a) The estimator on the linear model (H1 of the swept sine against the analytic
+    // response): measured f1...f6 +0.005, +0.003, -0.27, -0.14, -0.22, -0.11 %.
+    for (k, (h1, analytic)) in linear_h1.into_iter().zip(linear.as_array()).enumerate() {
         assert!(
-            (f / l - 1.0).abs() < bound,
-            "f{}: full {f:.6} vs linear {l:.6}",
+            (h1 / analytic - 1.0).abs() < 0.005,
+            "f{}: linear H1 {h1:.6} vs analytic {analytic:.6}",
             k + 1
         );
     }
+    // (b) The models through the same estimator and the same output (full against linear
+    // H1, sprung-centre lateral acceleration): measured f1 -0.19 %, f2 +0.35 %, f3 -2.83 %,
+    // f4 +1.40 %, f5 +0.39 %, f6 +1.78 %. The sprung centre's `e φ''` is 2.2 % of `a_y` at
+    // 0.5 Hz (against the analytic response with the linear model's own `a_y` f2 and f6 move
+    // by that much, f5 by 2.7 %). With the full spin inertia: -0.91, +3.07, -4.49, +2.87,
+    // -0.56, +3.27 % (the wheels' gyroscopic roll moment, `sedan_with_linear_assumptions`).
+    // What is left on the yaw peak f3 (-2.7 % extrapolated to wheels without spin inertia)
+    // is not in the yaw inertias (3016.6 kg m² both), the roll inertias (405.9 about the
+    // sprung centre, 503.4 about the roll axis: the same by the parallel axes), the roll
+    // damping (1257.4 and 1570.2 N m s/rad both), the estimator (a) or the wheel-centre
+    // compliance (without it f3 moves by 0.1 %); its bound holds the measured gap.
+    let bounds = [0.02, 0.02, 0.035, 0.02, 0.02, 0.02];
+    for (k, ((f, l), bound)) in full
+        .into_iter()
+        .zip(linear_h1_sprung)
+        .zip(bounds)
+        .enumerate()
+    {
+        assert!(
+            (f / l - 1.0).abs() < bound,
+            "f{}: full {f:.6} vs linear {l:.6} (both H1)",
+            k + 1
+        );
+    }
+}
+
+/// At a steady state the relaxed slips equal the kinematic ones (`σ dα'/dt = |Vx| (α − α')`
+/// at rest in α'), so relaxation must not change a steady turn: the plain sedan at 0.5 m/s²
+/// and 100 km/h with relaxation on and off.
+#[test]
+fn relaxation_does_not_change_a_steady_turn() {
+    let e = evaluate(SEDAN).expect("evaluates");
+    let model = dynamics_model(&e.resolved).expect("builds");
+    let u = e.params.speed_m_per_s;
+    let turn = |relaxation: bool| {
+        let options = SteadyOptions {
+            simulation: SimulationOptions {
+                relaxation,
+                ..SimulationOptions::default()
+            },
+            tolerance: 1e-5,
+            ..SteadyOptions::default()
+        };
+        let st = steady_state(&model, u, 0.5, &options).expect("steady");
+        (
+            st.yaw_rate_rad_per_s / st.pinion_rad,
+            st.last.observation.roll_rad,
+        )
+    };
+    let (on, off) = (turn(true), turn(false));
+    // Measured 1e-9 relative in both (it was -1.14 % in yaw gain while the inclination
+    // deflection of a relaxed wheel followed from forces without its camber increment).
+    assert!(
+        (on.0 / off.0 - 1.0).abs() < 1e-6,
+        "yaw gain {on:?} vs {off:?}"
+    );
+    assert!((on.1 / off.1 - 1.0).abs() < 1e-6, "roll {on:?} vs {off:?}");
 }
 
 /// One period of a sine at 0.5 Hz from t = 0.5 s: a lane change's steering.
@@ -290,9 +400,9 @@ fn exact_compliance_and_the_compliance_matrices_agree_on_a_lane_change() {
         .zip(&solved)
         .map(|(a, b)| (a.observation.yaw_rate_rad_per_s - b.observation.yaw_rate_rad_per_s).abs())
         .fold(0.0, f64::max);
-    // Measured: peak yaw rate 0.2800 rad/s with the matrices, 0.2785 exact (+0.57 %), peak
-    // lateral acceleration 6.851 vs 6.836 m/s^2, the largest yaw-rate difference 0.0030 rad/s
-    // (1.1 % of the peak), the lateral offsets after 4 s 2.9 cm apart (of 4.7 m). The matrices
+    // Measured: peak yaw rate 0.1839 rad/s with the matrices, 0.1835 exact (+0.19 %), peak
+    // lateral acceleration 4.687 vs 4.684 m/s^2, the largest yaw-rate difference 0.0005 rad/s
+    // (0.29 % of the peak), the lateral offsets after 4 s 0.7 cm apart (of 3.0 m). The matrices
     // are the tangent at design; the exact solve follows the bushings' and springs' geometric
     // non-linearity under the combined loads of both wheels.
     assert!(max_dr < 0.02 * pe, "{max_dr}");
