@@ -443,6 +443,26 @@ pub(crate) fn derivative(
     // that slip (camber thrust), so relaxed wheels take part too: otherwise the deflection
     // would follow from forces without the camber increment and a steady turn would differ
     // with and without relaxation (by 1.1 % in yaw gain on the sedan).
+    // At a relaxed (lagging) pair of slips the inclination is the only path, and its effect
+    // is taken to first order, `ΔFy = Kyγ Δγ` with the camber stiffness at the present load
+    // (Pacejka 2012, eq. 4.E30), so that the fixed point costs no tyre evaluation there.
+    let camber_stiffness: [f64; 4] = std::array::from_fn(|i| {
+        let (c, pp) = (&model.corners[i], &pass[i]);
+        if full && pp.fz > 0.0 {
+            c.wheel.tyre.camber_stiffness(pp.fz) - c.wheel.added_camber_stiffness_per_load * pp.fz
+        } else {
+            0.0
+        }
+    });
+    let camber_increment = |i: usize, pp: &Pass, gamma_t: f64| -> (f64, f64, f64) {
+        let (fx, fy, mz) = pp.forces;
+        let dfy = camber_stiffness[i] * (gamma_t - pp.gamma_t);
+        let mz = match model.corners[i].wheel.aligning {
+            AligningMoment::PneumaticTrail { trail_m } => mz - trail_m * dfy,
+            AligningMoment::FromTyre => mz,
+        };
+        (fx, fy + dfy, mz)
+    };
     if full {
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
         let mut change = f64::INFINITY;
@@ -454,18 +474,22 @@ pub(crate) fn derivative(
                 deflected.delta += deflections[i][0];
                 deflected.lean += deflections[i][1];
                 let ax = wheel_axes(&deflected);
-                let kappa = if pp.lag.0 {
-                    x[ix::KAPPA + i]
+                let f = if pp.lag.0 && pp.lag.1 {
+                    camber_increment(i, pp, ax.gamma_t)
                 } else {
-                    ax.kappa(&deflected, state.spin_rad_per_s(i))
+                    let kappa = if pp.lag.0 {
+                        x[ix::KAPPA + i]
+                    } else {
+                        ax.kappa(&deflected, state.spin_rad_per_s(i))
+                    };
+                    let alpha = if pp.lag.1 {
+                        x[ix::ALPHA + i]
+                    } else {
+                        ax.alpha()
+                    };
+                    tyre_forces(&c.wheel, pp.fz, kappa, alpha, ax.gamma_t, ax.vcx)
+                        .map_err(tyre_err)?
                 };
-                let alpha = if pp.lag.1 {
-                    x[ix::ALPHA + i]
-                } else {
-                    ax.alpha()
-                };
-                let f = tyre_forces(&c.wheel, pp.fz, kappa, alpha, ax.gamma_t, ax.vcx)
-                    .map_err(tyre_err)?;
                 let fb = rt * (ax.h * f.0 + ax.l * f.1);
                 let g = [fb.x, fb.y, f.2];
                 let now = loads[i];
@@ -529,9 +553,12 @@ pub(crate) fn derivative(
         let (alpha_k, kappa_k) = (ax.alpha(), ax.kappa(pp, spin));
         let (gamma_t, vcx, h, l) = (ax.gamma_t, ax.vcx, ax.h, ax.l);
         let (mut fx_w, mut fy_w, mut mz) = pp.forces;
-        if full {
-            // The deflected wheel: a slip that does not lag sees it, and the inclination
-            // deflection changes the force at a relaxed slip too; evaluate again.
+        if full && pp.lag.0 && pp.lag.1 {
+            // Relaxed slips: the inclination deflection's first-order increment, as in the
+            // fixed point above.
+            (fx_w, fy_w, mz) = camber_increment(i, pp, gamma_t);
+        } else if full {
+            // The deflected wheel: a slip that does not lag sees it; evaluate again.
             let kappa = if pp.lag.0 { x[ix::KAPPA + i] } else { kappa_k };
             let alpha = if pp.lag.1 { x[ix::ALPHA + i] } else { alpha_k };
             (fx_w, fy_w, mz) =
