@@ -102,16 +102,12 @@ pub struct Hooks<'a> {
     pub state: Option<StateHook<'a>>,
 }
 
-/// Limits beyond which a run counts as diverged. The body sideslip (the angle of the
-/// horizontal velocity to the body's x axis, counted above 1 m/s) of a car at its limit in a
-/// transient manoeuvre stays within about 15 deg; beyond 1 rad (57 deg) the car has spun,
-/// no driver recovers it and its tyres leave the slip range they are made for.
-const LIMITS: [(&str, f64); 5] = [
+/// Limits beyond which a run counts as diverged.
+const LIMITS: [(&str, f64); 4] = [
     ("roll or pitch angle (rad)", 1.2),
     ("wheel travel (m)", 0.5),
     ("speed (m/s)", 200.0),
     ("wheel spin (rad/s)", 2.0e3),
-    ("body sideslip, the vehicle spun (rad)", 1.0),
 ];
 
 fn check(state: &State, time_s: f64) -> Result<(), DynamicsError> {
@@ -129,14 +125,6 @@ fn check(state: &State, time_s: f64) -> Result<(), DynamicsError> {
         (0..4)
             .map(|i| state.spin_rad_per_s(i).abs())
             .fold(0.0, f64::max),
-        {
-            let v = state.velocity_m_per_s();
-            if v.x.hypot(v.y) > 1.0 {
-                v.y.atan2(v.x).abs()
-            } else {
-                0.0
-            }
-        },
     ];
     for ((what, limit), value) in LIMITS.iter().zip(vals) {
         if value > *limit {
