@@ -62,8 +62,9 @@ const SLIP_SPEED_FLOOR_M_PER_S: f64 = 0.5;
 const BRAKE_SMOOTHING_RAD_PER_S: f64 = 0.1;
 /// Most steps of the fixed point of the compliance deflections and the tyre forces.
 const COMPLIANCE_ITERATIONS: usize = 20;
-/// Largest change of a tyre load (N or N m) at which the compliance fixed point stops.
-const COMPLIANCE_TOLERANCE_N: f64 = 1e-6;
+/// Largest change of a tyre load (N or N m) at which the compliance fixed point stops, as a
+/// fraction of the largest wheel load plus 1 N: a millionth of the forces acting.
+const COMPLIANCE_TOLERANCE: f64 = 1e-6;
 
 /// What the tyres do.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -466,6 +467,8 @@ pub(crate) fn derivative(
     if full {
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
         let mut change = f64::INFINITY;
+        let tolerance =
+            COMPLIANCE_TOLERANCE * (1.0 + pass.iter().map(|p| p.fz).fold(0.0, f64::max));
         for _ in 0..COMPLIANCE_ITERATIONS {
             change = 0.0_f64;
             for (i, c) in model.corners.iter().enumerate() {
@@ -506,11 +509,11 @@ pub(crate) fn derivative(
                 loads[i] = next;
             }
             deflections = deflect(&loads)?;
-            if change <= COMPLIANCE_TOLERANCE_N {
+            if change <= tolerance {
                 break;
             }
         }
-        if change > COMPLIANCE_TOLERANCE_N {
+        if change > tolerance {
             return Err(DynamicsError::ComplianceNotConverged {
                 time_s,
                 change_n: change,
