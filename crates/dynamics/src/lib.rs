@@ -78,10 +78,11 @@
 //! is not in the yaw and roll inertias or the roll damping, which agree.
 //! Relaxation is one more difference: the tyres' lag (0.5 m of relaxation length at
 //! 100 km/h) raises the yaw peak f3 by 34 % and the lag f5 by 6 %; a steady turn is the
-//! same with and without it (to 1e-9).
+//! same with and without it (within 1e-6, a test).
 //! Each wheel's compliance deflection and its tyre forces are solved together as a fixed
 //! point (a slip that does not lag sees the deflected wheel, a relaxed one the deflected
-//! inclination); one that does not converge is [`DynamicsError::ComplianceNotConverged`].
+//! inclination through the first-order camber thrust `Kyγ Δγ`); one that does not converge
+//! to a millionth of the largest wheel load is [`DynamicsError::ComplianceNotConverged`].
 //!
 //! # Units and conventions
 //!
