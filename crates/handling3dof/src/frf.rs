@@ -57,11 +57,18 @@ pub struct FrfRow {
 /// at `f = 0` the limit, evaluated at [`DELAY_LIMIT_FREQ_HZ`].
 pub(crate) fn delay_s(tf: &TransferFunction, freq_hz: f64, phase_rad: f64) -> Result<f64, Error> {
     if freq_hz > 0.0 {
-        Ok(-phase_rad / (2.0 * std::f64::consts::PI * freq_hz))
+        Ok(phase_delay_s(phase_rad, freq_hz))
     } else {
         let ph = tf.phase_at(DELAY_LIMIT_FREQ_HZ)?;
-        Ok(-ph / (2.0 * std::f64::consts::PI * DELAY_LIMIT_FREQ_HZ))
+        Ok(phase_delay_s(ph, DELAY_LIMIT_FREQ_HZ))
     }
+}
+
+/// Phase delay `tau = -phi / (2 pi f)` (s) of a response of phase `phi` (rad, continuous,
+/// negative when lagging) at `f > 0` (Hz): positive for a lag, the group delay as `f -> 0`.
+#[must_use]
+pub fn phase_delay_s(phase_rad: f64, freq_hz: f64) -> f64 {
+    -phase_rad / (2.0 * std::f64::consts::PI * freq_hz)
 }
 
 /// The frequency response of the model at each of `freqs_hz` (ascending, >= 0).

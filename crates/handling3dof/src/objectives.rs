@@ -72,6 +72,30 @@ pub struct Objectives {
 }
 
 impl Objectives {
+    /// The objectives from what a frequency response gives (module doc): f1 the yaw-rate gain
+    /// (1/s) and f2 the roll gain per lateral acceleration (deg/g) at the evaluation frequency;
+    /// the yaw-rate peak `(gain 1/s, frequency Hz, location)` as f3, f4; the delays (s) of yaw
+    /// rate and lateral acceleration behind the steering at the evaluation frequency, from
+    /// which f5 `= |tau_ay - tau_r|` and f6 `= tau_ay`.
+    #[must_use]
+    pub fn from_response(
+        f1: f64,
+        f2: f64,
+        (f3, f4, yaw_peak): (f64, f64, PeakLocation),
+        yaw_rate_delay_s: f64,
+        lat_acc_delay_s: f64,
+    ) -> Self {
+        Self {
+            f1,
+            f2,
+            f3,
+            f4,
+            f5: (lat_acc_delay_s - yaw_rate_delay_s).abs(),
+            f6: lat_acc_delay_s,
+            yaw_peak,
+        }
+    }
+
     /// Short names of f1...f6.
     pub const NAMES: [&'static str; 6] = [
         "yaw_rate_gain_0p5hz",
@@ -152,15 +176,13 @@ pub fn objectives_tf(tfs: &TransferFunctions, s: &ObjectiveSettings) -> Result<O
     let (f4, f3, yaw_peak) = yaw_peak(&tfs.yaw_rate, band)?;
     let tau_r = delay_s(&tfs.yaw_rate, fe, tfs.yaw_rate.phase_at(fe)?)?;
     let tau_ay = delay_s(&tfs.lat_acc, fe, tfs.lat_acc.phase_at(fe)?)?;
-    Ok(Objectives {
+    Ok(Objectives::from_response(
         f1,
         f2,
-        f3,
-        f4,
-        f5: (tau_ay - tau_r).abs(),
-        f6: tau_ay,
-        yaw_peak,
-    })
+        (f3, f4, yaw_peak),
+        tau_r,
+        tau_ay,
+    ))
 }
 
 /// Peak of `|tf(j 2 pi f)|` over `[0, band]`: (frequency, gain, location).

@@ -25,6 +25,7 @@ use std::f64::consts::PI;
 
 use kandc_handling3dof::FrfRow;
 use kandc_handling3dof::estimate::h1_estimate;
+use kandc_handling3dof::frf::phase_delay_s;
 use kandc_handling3dof::objectives::{ObjectiveSettings, Objectives, PeakLocation};
 use kandc_handling3dof::params::GRAVITY_M_PER_S2;
 use kandc_handling3dof::sim::SweepRecord;
@@ -247,9 +248,8 @@ pub fn objectives_from_frf(
     };
     let f1 = at(|r| r.yaw_rate_gain_per_s);
     let f2 = at(|r| r.roll_gain_deg_per_g);
-    let w = 2.0 * PI * fe;
-    let tau_r = -at(|r| r.yaw_rate_phase_deg).to_radians() / w;
-    let tau_ay = -at(|r| r.lat_acc_phase_deg).to_radians() / w;
+    let tau_r = phase_delay_s(at(|r| r.yaw_rate_phase_deg).to_radians(), fe);
+    let tau_ay = phase_delay_s(at(|r| r.lat_acc_phase_deg).to_radians(), fe);
     let band: Vec<&FrfRow> = rows
         .iter()
         .filter(|r| r.freq_hz <= settings.peak_band_max_hz)
@@ -286,13 +286,11 @@ pub fn objectives_from_frf(
             super::signal::first_peak(&ts, &ys, f64::NEG_INFINITY, ts[0]).unwrap_or((ts[1], ys[1]));
         (fp, gp, PeakLocation::Interior)
     };
-    Ok(Objectives {
+    Ok(Objectives::from_response(
         f1,
         f2,
-        f3,
-        f4,
-        f5: (tau_ay - tau_r).abs(),
-        f6: tau_ay,
-        yaw_peak,
-    })
+        (f3, f4, yaw_peak),
+        tau_r,
+        tau_ay,
+    ))
 }
