@@ -445,8 +445,10 @@ pub(crate) fn derivative(
     // would follow from forces without the camber increment and a steady turn would differ
     // with and without relaxation (by 1.1 % in yaw gain on the sedan).
     // At a relaxed (lagging) pair of slips the inclination is the only path, and its effect
-    // is taken to first order, `ΔFy = Kyγ Δγ` with the camber stiffness at the present load
-    // (Pacejka 2012, eq. 4.E30), so that the fixed point costs no tyre evaluation there.
+    // is taken to first order, `ΔFy = Kyγ Δγ` (N, with Δγ the TYDEX inclination change, rad)
+    // with the camber stiffness at the present load (`Pac2002::camber_stiffness`, from the
+    // camber parts of Pacejka 2012 eqs. 4.E27-4.E28) less the inline tyre's added camber
+    // thrust, so that the fixed point costs no tyre evaluation there.
     let camber_stiffness: [f64; 4] = std::array::from_fn(|i| {
         let (c, pp) = (&model.corners[i], &pass[i]);
         if full && pp.fz > 0.0 {
