@@ -64,20 +64,38 @@
 //! | the aligning moments acting on the car (the paper's linear model has them only through the compliance steer) | 3.0 % | — |
 //! | tyre load sensitivity | second order: the left and right tyres' changes cancel | — |
 //! | the wheels' spin momentum `4 I_w V / R` turned at the yaw rate needs the roll moment `4 I_w a_y / R` (Milliken & Milliken, *Race Car Vehicle Dynamics*, 1995, ch. 17); the linear model's wheels do not spin | 0.45 % | 3.0 % |
+//! | the roll axis's inclination: the linear model rolls about one axis parallel to the road at its height under the centre of mass, 84.8 mm on the sedan, the full model's axles about their own centres, 71.4 mm front and 96.4 mm rear | 0.02 % (f3: 2.3 points) | 0.1 % |
 //!
-//! The roll axis is not among them: the builder in `kandc-vehicle` sets each contact point's
-//! lateral path so that the jacking of its lateral force is the K&C's force-based roll
-//! centre, the one the linear model takes.
-//! With these imposed (the spin inertia cut to a tenth) the steady yaw gain agrees to
-//! 0.01 % and the roll to 0.6 %. f1…f6 are compared with the linear model simulated on
+//! The roll axis's height is not among them: the builder in `kandc-vehicle` sets each
+//! contact point's lateral path so that the jacking of its lateral force is the K&C's
+//! force-based roll centre, the one the linear model takes. Its inclination is: a body
+//! rolling at the rate `p` moves each contact point sideways by `p (h_ra − h_i)` relative to
+//! the linear model's roll axis (`h_ra` the axis's height under the centre of mass, `h_i`
+//! the axle's centre; +13.4 mm front, −11.6 mm rear per rad/s), the roll-rate-induced slip
+//! that the linear model leaves out by design, and the axle forces roll the body about their
+//! own centres, `N (h_r − h_f) / L` more than the linear model's roll moment (`N` the yaw
+//! moment of the axle forces, `L` the wheelbase). Both act only while the car yaws and
+//! rolls, so they leave a steady turn alone and lower the yaw resonance's peak f3: by
+//! 2.3 points on the sedan (the roll-rate slip alone, taken out of the equations as a
+//! trial, is 1.1 of them). Steering compliance, pitch and heave, the speed, the roll–yaw
+//! product of inertia (zero in the sedan's file) and the tyres' load sensitivity (no static
+//! toe or camber for a load change to act on) move the differences in f1, f3 and f4 by less
+//! than 0.005 points at small amplitude, measured on the model linearised about the
+//! straight run (whose f1, f3, f4 match the swept sine's: the estimator is not in the gap).
+//! With these imposed (the spin inertia cut to a tenth, the roll axis made horizontal by
+//! the contact paths' slopes) the steady yaw gain agrees to 0.01 % and the roll to 0.5 %.
+//! f1…f6 are compared with the linear model simulated on
 //! the same input record and read by the same swept-sine H1 estimate (which on the linear
 //! model is within 0.3 % of its analytic response), with the linear model's lateral
 //! acceleration taken at the sprung mass centre as this model records it (`a_y − e φ''`,
-//! `e` the centre's height above the roll axis: 2.2 % of `a_y` at 0.5 Hz): f1 −0.2 %,
-//! f2 +0.4 %, f3 −2.8 %, f4 +1.4 %, f5 +0.4 %, f6 +1.8 %. The yaw peak's gap (lower here)
-//! is not in the yaw and roll inertias or the roll damping, which agree.
+//! `e` the centre's height above the roll axis: 2.2 % of `a_y` at 0.5 Hz): f1 −0.06 %,
+//! f2 +0.37 %, f3 −0.57 %, f4 +0.73 %, f5 +0.87 %, f6 +0.27 % (with the roll axis
+//! inclined as built f3 is −2.83 % and f4 +1.40 %). The yaw and roll inertias and the roll
+//! damping agree; what is left on f3 is a sum of small terms of both signs (a tenth of the
+//! spin inertia, the wheel-centre compliance, the tyres' vertical compliance and the 40 kg
+//! of unsprung mass that remain, each a few tenths of a point).
 //! Relaxation is one more difference: the tyres' lag (0.5 m of relaxation length at
-//! 100 km/h) raises the yaw peak f3 by 34 % and the lag f5 by 6 %; a steady turn is the
+//! 100 km/h) raises the yaw peak f3 by 34 % and the lag f5 by 8 %; a steady turn is the
 //! same with and without it (within 1e-6, a test).
 //! Each wheel's compliance deflection and its tyre forces are solved together as a fixed
 //! point (a slip that does not lag sees the deflected wheel, a relaxed one the deflected

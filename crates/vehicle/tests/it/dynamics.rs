@@ -51,7 +51,8 @@ impl Driver for Hold {
 /// | … and tyres 20× stiffer vertically | −4.1 % | 0.266 / 0.249 deg |
 /// | … and the aligning moments in the yaw balance of the linear model | −1.1 % | 0.266 / 0.249 deg |
 /// | … and the contact paths set to the K&C's force-based roll centres (the builder's own) | −0.45 % | 0.257 / 0.249 deg |
-/// | … and the wheels' spin inertia a tenth (0.095 kg m²), a 0.2 ms step | −0.01 % | 0.250 / 0.249 deg |
+/// | … and the wheels' spin inertia a tenth (0.095 kg m²), a 0.2 ms step | −0.01 % | 0.2503 / 0.2488 deg |
+/// | … and a horizontal roll axis: both contact paths jacking about the axis's height under the centre of mass, 84.8 mm (71.4 front, 96.4 mm rear as built) | +0.01 % | 0.2500 / 0.2488 deg |
 ///
 /// Each step, and why it belongs to the comparison:
 /// - Unsprung mass: the linear model has none that moves; the sedan's 595 kg (36 % of the
@@ -65,18 +66,37 @@ impl Driver for Hold {
 /// - Aligning moments: the full model's `Mz` act on the car; the paper's linear model
 ///   (`aligning_moment_in_yaw = false`) has them only through the compliance steer. The
 ///   linear model's option puts them in its yaw balance (3.0 % of the gain).
-/// - Roll axis: nothing imposed; the full model's contact paths carry the K&C's force-based
-///   roll centres (`jacking_of_the_full_model_is_the_force_based_roll_centre`).
+/// - Roll axis height: nothing imposed; the full model's contact paths carry the K&C's
+///   force-based roll centres (`jacking_of_the_full_model_is_the_force_based_roll_centre`),
+///   whose height under the centre of mass `h_ra = (b h_f + a h_r) / L` the linear model takes.
 /// - Wheel spin: the linear model's wheels do not spin. In the full model the four wheels'
 ///   spin momentum `4 I_w V / R` turned at the yaw rate `r = a_y / V` needs the roll moment
 ///   `4 I_w a_y / R` (5.9 N m at 0.5 m/s², against the 199 N m of `m_s e a_y`: 3.0 % more
 ///   roll; Milliken & Milliken, Race Car Vehicle Dynamics, 1995, ch. 17 on gyroscopic
 ///   moments). A tenth of the spin inertia leaves 0.3 %; less would make the spin modes
 ///   stiffer than a fine step follows.
+/// - Roll axis inclination: the linear model has one roll axis parallel to the road at
+///   `h_ra` and takes both axles' slips from that axis's lateral velocity (`v + x r`); the
+///   full model's contact points move with their own axle's centre, 25 mm apart in height
+///   (the axis rises 0.53 deg to the rear). That gives two terms the linear model leaves out
+///   (its roll-rate-induced slip at the contact patches): each contact point's lateral
+///   velocity `p (h_ra − h_i)` at roll rate `p` (+13.4 mm front, −11.6 mm rear per rad/s),
+///   and the roll moment of the axle forces `F_i` acting at their own centres, which about
+///   the sprung centre (height `H`) exceeds the linear model's `(F_f + F_r)(H − h_ra)` by
+///   `Σ F_i (h_ra − h_i) = N (h_r − h_f) / L` (by hand: with `F = F_f + F_r` and
+///   `N = F_f a − F_r b` the axle forces' yaw moment about the centre of mass,
+///   `F_f = (F b + N) / L` and `F_r = (F a − N) / L`, and the shares of `F` cancel because
+///   `h_ra` is their weighted mean). Both act only while the car yaws and rolls: the steady
+///   gain moves by 0.02 % but the yaw peak f3 by 2.3 points, from −2.83 % to −0.57 % (the
+///   roll-rate slip alone, switched off in the equations as a trial, is 1.1 of them).
+///   Imposed as the builder imposes the K&C centres: each contact path's lateral slope
+///   corrected linearly so that its jacking height is `h_ra`. The linear model is unchanged
+///   (its `h_s` and roll inertia depend on `h_ra` only).
 ///
 /// Tyre load sensitivity enters the small-amplitude gain at second order (the left and right
-/// tyres' stiffness changes cancel), and the camber thrust and compliance paths agree in sign
-/// and size (switching them off in both models moves the difference by 0.1 % and 0.9 %).
+/// tyres' stiffness changes cancel; the sedan has no static toe or camber that a load change
+/// would turn into a first-order force), and the camber thrust and compliance paths agree in
+/// sign and size (switching them off in both models moves the difference by 0.1 % and 0.9 %).
 /// The step that follows the tenfold faster spin modes of [`sedan_with_linear_assumptions`]
 /// (at the default 2 ms the results move by less than 0.02 % with the full spin inertia).
 const FINE_STEP_S: f64 = 0.0002;
@@ -104,16 +124,49 @@ fn sedan_with_linear_assumptions() -> (
     assert_ne!(text.matches(&format!("{}", 3956.0 * k)).count(), 0);
     let e = evaluate(&text).expect("evaluates");
     let mut model = dynamics_model(&e.resolved).expect("builds");
+    let p = &e.params;
+    // The roll axis's height under the centre of mass, `(b h_f + a h_r) / L` (the linear
+    // model's, `VehicleParams::with_roll_centres`): 84.8 mm between 71.4 and 96.4 mm.
+    let (h_f, h_r) = (
+        e.kc.front.roll_centre_height_m,
+        e.kc.rear.roll_centre_height_m,
+    );
+    let h_ra = (p.cg_to_rear_axle_m * h_f + p.cg_to_front_axle_m * h_r) / p.wheelbase_m();
     for c in &mut model.corners {
         let w = &mut c.wheel;
         let rigid = c.kinematics.contact_from_centre_m[2].eval(0.0).0.abs();
         w.free_radius_m = rigid + (w.free_radius_m - rigid) / 20.0;
         w.vertical_stiffness_n_per_m *= 20.0;
         w.spin_inertia_kg_m2 /= 10.0;
+        // A horizontal roll axis: the contact point's lateral slope corrected linearly, as the
+        // builder corrects it to the K&C's centre, so that its jacking height
+        // `Py (dPy/ds) / (dPz/ds)` is `h_ra` on both axles.
+        let (py, dpz) = contact_point(c);
+        let h_axle = py.0 * py.1 / dpz.1;
+        let map = &mut c.kinematics.contact_from_centre_m[1];
+        map.coefficients[1] += (h_ra - h_axle) * dpz.1 / py.0 * map.scale_m;
+        let (py, dpz) = contact_point(c);
+        assert!((py.0 * py.1 / dpz.1 - h_ra).abs() < 1e-9);
     }
     let mut p = e.params;
     p.aligning_moment_in_yaw = true;
     (model, p)
+}
+
+/// A corner's contact point at design: `(Py, dPy/ds)` and `(Pz, dPz/ds)`, body frame (m).
+fn contact_point(c: &kandc_dynamics::model::Corner) -> ((f64, f64), (f64, f64)) {
+    let k = &c.kinematics;
+    let add = |a: (f64, f64), b: (f64, f64)| (a.0 + b.0, a.1 + b.1);
+    (
+        add(
+            k.wheel_centre_m[1].eval(0.0),
+            k.contact_from_centre_m[1].eval(0.0),
+        ),
+        add(
+            k.wheel_centre_m[2].eval(0.0),
+            k.contact_from_centre_m[2].eval(0.0),
+        ),
+    )
 }
 
 /// The jacking of the full model against the K&C rig's force-based roll centre. Static check
@@ -129,16 +182,8 @@ fn jacking_of_the_full_model_is_the_force_based_roll_centre() {
     let model = dynamics_model(&e.resolved).expect("builds");
     // (py, dPy/ds, dPz/ds) of a corner's contact point at design.
     let contact = |i: usize| {
-        let k = &model.corners[i].kinematics;
-        let (y, c) = (
-            k.wheel_centre_m[1].eval(0.0),
-            k.contact_from_centre_m[1].eval(0.0),
-        );
-        let (z, cz) = (
-            k.wheel_centre_m[2].eval(0.0),
-            k.contact_from_centre_m[2].eval(0.0),
-        );
-        (y.0 + c.0, y.1 + c.1, z.1 + cz.1)
+        let (y, z) = contact_point(&model.corners[i]);
+        (y.0, y.1, z.1)
     };
     for (left, kc, kinematic_mm) in [(0, &e.kc.front, 68.6), (2, &e.kc.rear, 85.0)] {
         let (py, dpy, dpz) = contact(left);
@@ -181,8 +226,8 @@ fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
     };
     let st = steady_state(&model, u, ay, &options).expect("steady");
     let gain = st.yaw_rate_rad_per_s / st.pinion_rad;
-    // Measured -0.01 % (see `sedan_with_linear_assumptions` for each step); roll +0.58 %
-    // (0.2503 deg against the linear 0.2488 deg).
+    // Measured +0.01 % (see `sedan_with_linear_assumptions` for each step); roll +0.47 %
+    // (0.2500 deg against the linear 0.2488 deg).
     assert!(
         (gain / linear_gain - 1.0).abs() < 0.02,
         "full {gain:.6} vs linear {linear_gain:.6}"
@@ -219,7 +264,7 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
     let run = &mut runs[0];
     let init = initial_state(&model, run.initial_speed_m_per_s).expect("equilibrium");
     // Relaxation off: the linear model has none; with it the full model's f3 rises by 34 %
-    // and f5 by 6 % (the lag of 0.5 m of relaxation length at 100 km/h lowers the yaw
+    // and f5 by 8 % (the lag of 0.5 m of relaxation length at 100 km/h lowers the yaw
     // mode's damping).
     let options = SimulationOptions {
         duration_s: run.duration_s,
@@ -288,25 +333,25 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
         );
     }
     // (b) The models through the same estimator and the same output (full against linear
-    // H1, sprung-centre lateral acceleration): measured f1 -0.19 %, f2 +0.35 %, f3 -2.83 %,
-    // f4 +1.40 %, f5 +0.39 %, f6 +1.78 %. The sprung centre's `e φ''` is 2.2 % of `a_y` at
-    // 0.5 Hz (against the analytic response with the linear model's own `a_y` f2 and f6 move
-    // by that much, f5 by 2.7 %). With the full spin inertia: -0.91, +3.07, -4.49, +2.87,
-    // -0.56, +3.27 % (the wheels' gyroscopic roll moment, `sedan_with_linear_assumptions`).
-    // What is left on the yaw peak f3 (-2.7 % extrapolated to wheels without spin inertia)
-    // is not in the yaw inertias (3016.6 kg m² both), the roll inertias (405.9 about the
-    // sprung centre, 503.4 about the roll axis: the same by the parallel axes), the roll
-    // damping (1257.4 and 1570.2 N m s/rad both), the estimator (a) or the wheel-centre
-    // compliance (without it f3 moves by 0.1 %); its bound holds the measured gap.
-    let bounds = [0.02, 0.02, 0.035, 0.02, 0.02, 0.02];
-    for (k, ((f, l), bound)) in full
-        .into_iter()
-        .zip(linear_h1_sprung)
-        .zip(bounds)
-        .enumerate()
-    {
+    // H1, sprung-centre lateral acceleration): measured f1 -0.06 %, f2 +0.37 %, f3 -0.57 %,
+    // f4 +0.73 %, f5 +0.87 %, f6 +0.27 %. With the roll axis inclined as built (the last
+    // step of `sedan_with_linear_assumptions` left out): -0.19, +0.35, -2.83, +1.40, +0.39,
+    // +1.78 %. With the full spin inertia (roll axis horizontal): -0.78, +3.08, -2.23, +2.16,
+    // -0.05, +1.72 % (the wheels' gyroscopic roll moment). The sprung centre's `e φ''` is
+    // 2.2 % of `a_y` at 0.5 Hz (against the analytic response with the linear model's own
+    // `a_y` f2 and f6 move by that much, f5 by 2.7 %).
+    // Neither the estimator nor the amplitude is in these differences: the full model
+    // linearised about the straight run (central differences of its state derivative) and
+    // solved at each frequency gives f1, f3, f4 -0.19, -2.83, +1.45 % against the linear
+    // model's analytic response with the roll axis as built, the same as the swept sines.
+    // Left on f3 (-0.57 %) are small terms of both signs, each switched on its own on the
+    // linearised models: the tenth of the spin inertia (-0.38 % without it), the wheel-centre
+    // compliance the linear model lacks (-0.45 % without it), the tyres' vertical compliance
+    // (-0.76 % with tyres 5x stiffer still) and the 40 kg of unsprung mass (-0.99 % with 8 kg),
+    // against -0.56 % linearised as the test stands.
+    for (k, (f, l)) in full.into_iter().zip(linear_h1_sprung).enumerate() {
         assert!(
-            (f / l - 1.0).abs() < bound,
+            (f / l - 1.0).abs() < 0.02,
             "f{}: full {f:.6} vs linear {l:.6} (both H1)",
             k + 1
         );
