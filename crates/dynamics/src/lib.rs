@@ -68,7 +68,7 @@
 //!
 //! The roll axis's height is not among them: the builder in `kandc-vehicle` sets each
 //! contact point's lateral path so that the jacking of its lateral force is the K&C's
-//! force-based roll centre, the one the linear model takes. Its inclination is: a body
+//! force-based roll centre, the one the linear model takes. Its inclination is one: a body
 //! rolling at the rate `p` moves each contact point sideways by `p (h_ra − h_i)` relative to
 //! the linear model's roll axis (`h_ra` the axis's height under the centre of mass, `h_i`
 //! the axle's centre; +13.4 mm front, −11.6 mm rear per rad/s), the roll-rate-induced slip
