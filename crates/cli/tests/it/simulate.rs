@@ -6,8 +6,6 @@ use std::path::{Path, PathBuf};
 
 use super::{kandc, kandc_ok};
 
-const SEDAN: &str = include_str!("../../../../fixtures/vehicles/sedan.toml");
-
 const COLUMNS: &str = "time_s,speed_m_per_s,yaw_rate_deg_per_s,lat_acc_m_per_s2,sideslip_deg,\
 roll_deg,pitch_deg,steering_wheel_deg,\
 fl_fz_n,fl_slip_angle_deg,fl_slip_ratio,fl_toe_deg,fl_camber_deg,fl_travel_mm,\
@@ -15,42 +13,10 @@ fr_fz_n,fr_slip_angle_deg,fr_slip_ratio,fr_toe_deg,fr_camber_deg,fr_travel_mm,\
 rl_fz_n,rl_slip_angle_deg,rl_slip_ratio,rl_toe_deg,rl_camber_deg,rl_travel_mm,\
 rr_fz_n,rr_slip_angle_deg,rr_slip_ratio,rr_toe_deg,rr_camber_deg,rr_travel_mm";
 
-/// A folder holding the reference vehicle with its inline tyre coefficients replaced by the
-/// reference `.tir` file (`tyres/Sedan_Pac02Tire.tir` beside it); returns the vehicle path.
-fn tir_vehicle(dir: &Path) -> PathBuf {
-    let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
-    std::fs::create_dir_all(dir.join("tyres")).unwrap();
-    std::fs::copy(
-        fixtures.join("tyres/Sedan_Pac02Tire.tir"),
-        dir.join("tyres/Sedan_Pac02Tire.tir"),
-    )
-    .unwrap();
-    let mut out = String::new();
-    for line in SEDAN.lines() {
-        let key = line.split('=').next().unwrap_or("").trim();
-        if [
-            "nominal_load_n",
-            "pky1",
-            "pky2",
-            "pcy1",
-            "pdy1",
-            "pey1",
-            "camber_stiffness_per_load",
-        ]
-        .contains(&key)
-        {
-            continue;
-        }
-        out.push_str(line);
-        out.push('\n');
-        if line.trim() == "[tyres]" {
-            out.push_str("front_tir = \"tyres/Sedan_Pac02Tire.tir\"\n");
-            out.push_str("rear_tir = \"tyres/Sedan_Pac02Tire.tir\"\n");
-        }
-    }
-    let path = dir.join("sedan_tir.toml");
-    std::fs::write(&path, out).unwrap();
-    path
+/// The reference vehicle with the reference `.tir` tyres at both axles (the fixture whose
+/// agreement with `sedan.toml` the vehicle crate's tests check).
+fn tir_vehicle() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles/sedan-tir.toml")
 }
 
 /// The history's rows as numbers (header checked).
@@ -175,9 +141,7 @@ fn every_manoeuvre_runs_on_the_embedded_vehicle() {
 
 #[test]
 fn every_manoeuvre_runs_on_a_vehicle_with_tir_tyres() {
-    let dir = tempfile::tempdir().unwrap();
-    let v = tir_vehicle(dir.path());
-    every_manoeuvre(Some(&v));
+    every_manoeuvre(Some(&tir_vehicle()));
 }
 
 /// In a steady turn the lateral velocity is constant, so the lateral acceleration of the
