@@ -1,6 +1,6 @@
 //! The study's full-vehicle check: every standard manoeuvre on the original and the
 //! optimised vehicle ([`run_full_vehicle`]), its rows of Table 3 ([`table3_rows`]) and its
-//! section of the report ([`report_fragment`]).
+//! section of the report ([`report_fragment`], both in `tables.rs`).
 //!
 //! # Settings of the study (shortened, each within its standard)
 //!
@@ -18,19 +18,30 @@
 //!   ([`STUDY_LANE_CHANGE_KMH`]);
 //! - the slowly increasing steer and sine with dwell as UN R140 / FMVSS 126 define them, the
 //!   series from 1.5 A up to the larger of 6.5 A and 270 deg.
+//!
+//! # Runs made once
+//!
+//! The full-vehicle constraint check ([`crate::constraints::full_vehicle`]) runs the set's
+//! constant radius and lane change on the original car and on the designs it goes through,
+//! the chosen one among them. It runs them here ([`CheckedRuns::run`]), with the set's own
+//! definitions, and the set takes those outcomes instead of running the two manoeuvres again
+//! ([`run_full_vehicle`]): the model is deterministic, so the same car, manoeuvre and speed
+//! give the same outcome bit for bit. A run the check did not make (its check off, or
+//! `mode = "off"`) the set makes itself.
 
 use std::fmt::Write as _;
 
-use kandc_dynamics::Metrics;
 use kandc_dynamics::manoeuvre::{
     ConstantRadius, LaneChange, SineWithDwell, SlowlyIncreasingSteer, StepSteer, SweptSine,
 };
-use kandc_vehicle::{ResolvedVehicle, STANDARD_GRAVITY_M_PER_S2, StiffnessId};
+use kandc_dynamics::{Manoeuvre, Metrics};
+use kandc_vehicle::{ResolvedVehicle, StiffnessId};
 use serde::Serialize;
 
-use crate::choice::{ComparisonRow, percent_change};
 use crate::full_vehicle::{FullVehicle, scaled_vehicle};
-use crate::report::escape;
+
+mod tables;
+pub use tables::{report_fragment, table3_rows};
 
 /// Entry speed of the study's ISO 3888-2 lane change, km/h. The standard leaves the speed to
 /// the test; its lanes are narrow (the least curved line whose body clears the cones asks
@@ -124,27 +135,108 @@ pub struct FullVehicleResults {
     pub optimised: CarResults,
 }
 
+/// A study error with its sources, on one line (`error: source: source ...`): the message of
+/// a failed [`Outcome`].
+pub(crate) fn error_message(e: &crate::StudyError) -> String {
+    let mut msg = e.to_string();
+    let mut src = std::error::Error::source(e);
+    while let Some(s) = src {
+        let _ = write!(msg, ": {s}");
+        src = s.source();
+    }
+    msg
+}
+
 fn outcome<T>(r: Result<T, crate::StudyError>, f: impl FnOnce(T) -> Metrics) -> Outcome {
     match r {
         Ok(v) => Outcome::Done(f(v)),
-        Err(e) => {
-            let mut msg = e.to_string();
-            let mut src = std::error::Error::source(&e);
-            while let Some(s) = src {
-                let _ = write!(msg, ": {s}");
-                src = s.source();
-            }
-            Outcome::Failed(msg)
+        Err(e) => Outcome::Failed(error_message(&e)),
+    }
+}
+
+/// One manoeuvre on `car`: its metrics, or its failure.
+fn run_one(car: &FullVehicle, m: &Manoeuvre) -> Outcome {
+    outcome(car.run(m, None), |r| r.metrics)
+}
+
+/// The set's constant radius and lane change on one car as the full-vehicle constraint check
+/// made them (module doc, "Runs made once"): each with the definition it was run with, `None`
+/// where it was not run.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct CheckedRuns {
+    /// The ISO 4138 constant radius and its outcome.
+    pub constant_radius: Option<(ConstantRadius, Outcome)>,
+    /// The ISO 3888-2 lane change and its outcome.
+    pub lane_change: Option<(LaneChange, Outcome)>,
+}
+
+impl CheckedRuns {
+    /// The constant radius and the lane change of `s` on `car`, each when asked for, the two
+    /// in parallel.
+    #[must_use]
+    pub fn run(
+        car: &FullVehicle,
+        s: &FullVehicleSettings,
+        constant_radius: bool,
+        lane_change: bool,
+    ) -> Self {
+        let (constant_radius, lane_change) = rayon::join(
+            || {
+                constant_radius.then(|| {
+                    let m = Manoeuvre::ConstantRadius(s.constant_radius);
+                    (s.constant_radius, run_one(car, &m))
+                })
+            },
+            || {
+                lane_change.then(|| {
+                    let m = Manoeuvre::LaneChange(s.lane_change);
+                    (s.lane_change, run_one(car, &m))
+                })
+            },
+        );
+        Self {
+            constant_radius,
+            lane_change,
+        }
+    }
+
+    /// The constant radius and the lane change of `s`, each when asked for, failed with
+    /// `reason` (a car that cannot be built).
+    #[must_use]
+    pub fn failed(
+        s: &FullVehicleSettings,
+        reason: &str,
+        constant_radius: bool,
+        lane_change: bool,
+    ) -> Self {
+        let failed = || Outcome::Failed(reason.to_owned());
+        Self {
+            constant_radius: constant_radius.then(|| (s.constant_radius, failed())),
+            lane_change: lane_change.then(|| (s.lane_change, failed())),
         }
     }
 }
 
-/// Every manoeuvre of `s` on the vehicle `r`. A car that cannot be built fails every
-/// manoeuvre with the same message.
+/// The outcome of `known` when it was run with the definition `m`, else `m` run on `car`.
+fn reuse_or_run<D: Copy + PartialEq>(
+    car: &FullVehicle,
+    known: Option<&(D, Outcome)>,
+    m: &D,
+    manoeuvre: impl FnOnce(D) -> Manoeuvre,
+) -> Outcome {
+    match known {
+        Some((d, o)) if d == m => o.clone(),
+        _ => run_one(car, &manoeuvre(*m)),
+    }
+}
+
+/// Every manoeuvre of `s` on the vehicle `r`, the outcomes in `done` (runs of this car already
+/// made) taken where their definitions are those of `s`. A car that cannot be built fails
+/// every manoeuvre with the same message.
 #[must_use]
-pub fn run_car(r: &ResolvedVehicle, s: &FullVehicleSettings) -> CarResults {
+pub fn run_car(r: &ResolvedVehicle, s: &FullVehicleSettings, done: &CheckedRuns) -> CarResults {
     match FullVehicle::of(r) {
-        Ok(car) => run_car_with(&car, s),
+        Ok(car) => run_car_reusing(&car, s, done),
         Err(e) => {
             let o = outcome::<()>(Err(e), |()| unreachable!("an error"));
             CarResults {
@@ -162,7 +254,17 @@ pub fn run_car(r: &ResolvedVehicle, s: &FullVehicleSettings) -> CarResults {
 /// Every manoeuvre of `s` on the built vehicle `car`, one after another.
 #[must_use]
 pub fn run_car_with(car: &FullVehicle, s: &FullVehicleSettings) -> CarResults {
-    let run = |m: kandc_dynamics::Manoeuvre| outcome(car.run(&m, None), |r| r.metrics);
+    run_car_reusing(car, s, &CheckedRuns::default())
+}
+
+/// Every manoeuvre of `s` on the built vehicle `car`, one after another, except those whose
+/// outcome `done` holds for the same definition (module doc, "Runs made once").
+#[must_use]
+pub fn run_car_reusing(
+    car: &FullVehicle,
+    s: &FullVehicleSettings,
+    done: &CheckedRuns,
+) -> CarResults {
     let (sis, dwell) = match car.run_sine_dwell(&s.slowly_increasing_steer, &s.sine_dwell, None) {
         Ok([a, b]) => (Outcome::Done(a.metrics), Outcome::Done(b.metrics)),
         Err(e) => {
@@ -171,26 +273,41 @@ pub fn run_car_with(car: &FullVehicle, s: &FullVehicleSettings) -> CarResults {
         }
     };
     CarResults {
-        step: run(kandc_dynamics::Manoeuvre::Step(s.step)),
-        sweep: run(kandc_dynamics::Manoeuvre::Sweep(s.sweep)),
-        constant_radius: run(kandc_dynamics::Manoeuvre::ConstantRadius(s.constant_radius)),
-        lane_change: run(kandc_dynamics::Manoeuvre::LaneChange(s.lane_change)),
+        step: run_one(car, &Manoeuvre::Step(s.step)),
+        sweep: run_one(car, &Manoeuvre::Sweep(s.sweep)),
+        constant_radius: reuse_or_run(
+            car,
+            done.constant_radius.as_ref(),
+            &s.constant_radius,
+            Manoeuvre::ConstantRadius,
+        ),
+        lane_change: reuse_or_run(
+            car,
+            done.lane_change.as_ref(),
+            &s.lane_change,
+            Manoeuvre::LaneChange,
+        ),
         slowly_increasing_steer: sis,
         sine_dwell: dwell,
     }
 }
 
 /// The full-vehicle check of the study: every manoeuvre on `r` and on `r` with the
-/// stiffnesses `ids` scaled by `scales` (the chosen solution), the two cars in parallel.
+/// stiffnesses `ids` scaled by `scales` (the chosen solution), the two cars in parallel;
+/// `done` holds the runs already made on each (original, optimised), reused where their
+/// definitions are those of `settings` (module doc, "Runs made once").
 pub fn run_full_vehicle(
     r: &ResolvedVehicle,
     ids: &[StiffnessId],
     scales: &[f64],
     settings: &FullVehicleSettings,
+    done: [&CheckedRuns; 2],
 ) -> Result<FullVehicleResults, crate::StudyError> {
     let optimised = scaled_vehicle(r, ids, scales)?;
-    let (original, optimised) =
-        rayon::join(|| run_car(r, settings), || run_car(&optimised, settings));
+    let (original, optimised) = rayon::join(
+        || run_car(r, settings, done[0]),
+        || run_car(&optimised, settings, done[1]),
+    );
     Ok(FullVehicleResults {
         settings: *settings,
         original,
@@ -198,244 +315,11 @@ pub fn run_full_vehicle(
     })
 }
 
-/// One full-vehicle quantity of each car, `None` where its manoeuvre failed.
-struct Quantity {
-    id: &'static str,
-    description: &'static str,
-    unit: &'static str,
-    value: fn(&CarResults) -> Option<f64>,
-}
-
-fn worst_ratio(
-    c: &CarResults,
-    f: fn(&kandc_dynamics::metrics::DwellMetrics) -> f64,
-) -> Option<f64> {
-    match &c.sine_dwell {
-        Outcome::Done(Metrics::SineDwell(d)) => d.runs.iter().map(f).reduce(f64::max),
-        _ => None,
-    }
-}
-
-const QUANTITIES: [Quantity; 6] = [
-    Quantity {
-        id: "ay_max",
-        description: "max_lat_acc (ISO 4138 constant radius)",
-        unit: "g",
-        value: |c| match &c.constant_radius {
-            Outcome::Done(Metrics::ConstantRadius(m)) => {
-                Some(m.max_lat_acc_m_per_s2 / STANDARD_GRAVITY_M_PER_S2)
-            }
-            _ => None,
-        },
-    },
-    Quantity {
-        id: "K_us",
-        description: "understeer_gradient (road wheel, ISO 4138)",
-        unit: "deg/g",
-        value: |c| match &c.constant_radius {
-            Outcome::Done(Metrics::ConstantRadius(m)) => Some(m.understeer_gradient_deg_per_g),
-            _ => None,
-        },
-    },
-    Quantity {
-        id: "dlc_passed",
-        description: "lane change passed (ISO 3888-2; 1 yes, 0 no)",
-        unit: "1",
-        value: |c| match &c.lane_change {
-            Outcome::Done(Metrics::LaneChange(m)) => Some(if m.passed { 1.0 } else { 0.0 }),
-            _ => Some(0.0),
-        },
-    },
-    Quantity {
-        id: "dlc_cones",
-        description: "cones struck in the lane change",
-        unit: "1",
-        value: |c| match &c.lane_change {
-            Outcome::Done(Metrics::LaneChange(m)) => Some(m.cone_strikes as f64),
-            _ => None,
-        },
-    },
-    Quantity {
-        id: "sid_r1",
-        description: "largest yaw_rate_ratio_1s (sine with dwell)",
-        unit: "1",
-        value: |c| worst_ratio(c, |d| d.yaw_rate_ratio_1s),
-    },
-    Quantity {
-        id: "sid_r1p75",
-        description: "largest yaw_rate_ratio_1p75s (sine with dwell)",
-        unit: "1",
-        value: |c| worst_ratio(c, |d| d.yaw_rate_ratio_1p75s),
-    },
-];
-
-/// Table 3's full-vehicle rows, after f1...f6: maximum lateral acceleration, understeer
-/// gradient, lane-change result and the sine-with-dwell ratios of both cars. A quantity
-/// whose manoeuvre failed on either car is left out (the report says why).
-#[must_use]
-pub fn table3_rows(r: &FullVehicleResults) -> Vec<ComparisonRow> {
-    QUANTITIES
-        .iter()
-        .filter_map(|q| {
-            let (a, b) = ((q.value)(&r.original)?, (q.value)(&r.optimised)?);
-            Some(ComparisonRow {
-                quantity: q.id.to_owned(),
-                description: q.description.to_owned(),
-                unit: q.unit.to_owned(),
-                original: a,
-                optimised: b,
-                change_percent: percent_change(a, b),
-            })
-        })
-        .collect()
-}
-
-fn cell(o: &Outcome, f: impl Fn(&Metrics) -> Option<String>) -> String {
-    match o {
-        Outcome::Done(m) => f(m).unwrap_or_default(),
-        Outcome::Failed(e) => format!("failed: {}", escape(e)),
-    }
-}
-
-/// One row of the report's table: manoeuvre, metric, the cell of a car.
-type ReportRow = (&'static str, &'static str, fn(&CarResults) -> String);
-
-const REPORT_ROWS: [ReportRow; 9] = [
-    (
-        "step",
-        "yaw-rate gain [1/s], response time [s], overshoot",
-        |c| {
-            cell(&c.step, |m| match m {
-                Metrics::Step(s) => Some(format!(
-                    "{:.4}, {:.3}, {:.3}",
-                    s.yaw_rate_gain_per_s, s.yaw_rate.response_time_s, s.yaw_rate.overshoot
-                )),
-                _ => None,
-            })
-        },
-    ),
-    ("step", "roll gradient [deg/g]", |c| {
-        cell(&c.step, |m| match m {
-            Metrics::Step(s) => Some(format!("{:.3}", s.roll_gradient_deg_per_g)),
-            _ => None,
-        })
-    }),
-    ("sweep", "f1 ... f6", |c| {
-        cell(&c.sweep, |m| match m {
-            Metrics::Sweep(s) => Some(
-                s.objectives
-                    .as_array()
-                    .iter()
-                    .map(|v| format!("{v:.4}"))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            ),
-            _ => None,
-        })
-    }),
-    ("constant radius", "max lateral acceleration [g]", |c| {
-        cell(&c.constant_radius, |m| match m {
-            Metrics::ConstantRadius(s) => Some(format!(
-                "{:.3}",
-                s.max_lat_acc_m_per_s2 / STANDARD_GRAVITY_M_PER_S2
-            )),
-            _ => None,
-        })
-    }),
-    (
-        "constant radius",
-        "understeer / steering-wheel / roll gradient [deg/g]",
-        |c| {
-            cell(&c.constant_radius, |m| match m {
-                Metrics::ConstantRadius(s) => Some(format!(
-                    "{:.3}, {:.2}, {:.3}",
-                    s.understeer_gradient_deg_per_g,
-                    s.steering_wheel_gradient_deg_per_g,
-                    s.roll_gradient_deg_per_g
-                )),
-                _ => None,
-            })
-        },
-    ),
-    ("lane change", "passed, cones struck", |c| {
-        cell(&c.lane_change, |m| match m {
-            Metrics::LaneChange(s) => Some(format!(
-                "{}, {}",
-                if s.passed { "yes" } else { "no" },
-                s.cone_strikes
-            )),
-            _ => None,
-        })
-    }),
-    (
-        "lane change",
-        "peak yaw rate [deg/s], peak lateral acceleration [m/s2]",
-        |c| {
-            cell(&c.lane_change, |m| match m {
-                Metrics::LaneChange(s) => Some(format!(
-                    "{:.2}, {:.2}",
-                    s.peak_yaw_rate_deg_per_s, s.peak_lat_acc_m_per_s2
-                )),
-                _ => None,
-            })
-        },
-    ),
-    ("slowly increasing steer", "A [deg]", |c| {
-        cell(&c.slowly_increasing_steer, |m| match m {
-            Metrics::SlowlyIncreasingSteer(s) => Some(format!("{:.2}", s.reference_amplitude_deg)),
-            _ => None,
-        })
-    }),
-    (
-        "sine with dwell",
-        "passed; largest ratio at 1 s, 1.75 s",
-        |c| {
-            cell(&c.sine_dwell, |m| match m {
-                Metrics::SineDwell(s) => {
-                    let max = |f: fn(&kandc_dynamics::metrics::DwellMetrics) -> f64| {
-                        s.runs.iter().map(f).fold(0.0, f64::max)
-                    };
-                    Some(format!(
-                        "{}; {:.3}, {:.3}",
-                        if s.passed { "yes" } else { "no" },
-                        max(|d| d.yaw_rate_ratio_1s),
-                        max(|d| d.yaw_rate_ratio_1p75s)
-                    ))
-                }
-                _ => None,
-            })
-        },
-    ),
-];
-
-/// The report's full-vehicle section: one table of the manoeuvres' main metrics for both
-/// cars, failures with their message.
-#[must_use]
-pub fn report_fragment(r: &FullVehicleResults) -> String {
-    let mut h = String::from(
-        "<h2>Full-vehicle manoeuvres (non-linear model)</h2>\n<p>Each car in the non-linear \
-         full-vehicle model with its K&amp;C maps and PAC2002 tyres: ISO 7401 step at 100 km/h, \
-         swept sine 0.1-3 Hz (20 s chirp), ISO 4138 constant radius 100 m (speed raised at \
-         0.5 m/s<sup>2</sup>), ISO 3888-2 lane change at 55 km/h, UN R140 / FMVSS 126 slowly \
-         increasing steer and sine with dwell.</p>\n<table><tr><th class=l>manoeuvre</th>\
-         <th class=l>metric</th><th>original</th><th>optimised</th></tr>\n",
-    );
-    for (m, what, f) in REPORT_ROWS {
-        let _ = writeln!(
-            h,
-            "<tr><td class=l>{m}</td><td class=l>{}</td><td>{}</td><td>{}</td></tr>",
-            escape(what),
-            f(&r.original),
-            f(&r.optimised)
-        );
-    }
-    h.push_str("</table>\n");
-    h
-}
-
 /// Run the full-vehicle set ([`FullVehicleSettings::study`]) on the original vehicle `r` and
 /// on the study's chosen solution, and add it to `result`: the report's section and Table 3's
-/// rows after f1...f6 and the scale factors.
+/// rows after f1...f6 and the scale factors. The runs the full-vehicle constraint check made
+/// on the two cars (`result`'s [`crate::constraints::full_vehicle::FullVehicleOutcome`]) are
+/// taken, not run again.
 ///
 /// The chosen solution's bushes are its candidate in the study's design space (scale factors,
 /// or the stiffnesses of its bushes' rubber geometry), as scales of every stiffness of `chain`.
@@ -450,11 +334,18 @@ pub fn attach<M: kandc_vehicle::KcModel>(
 ) -> Result<(), crate::StudyError> {
     let o = &result.optimisation;
     let scales = o.space.candidate(chain, &o.chosen_point().x)?.scales;
+    let none = CheckedRuns::default();
+    let done = o
+        .constraints
+        .full_vehicle
+        .as_ref()
+        .map_or([&none, &none], |c| [&c.original, &c.chosen]);
     let fv = run_full_vehicle(
         r,
         chain.stiffnesses(),
         &scales,
         &FullVehicleSettings::study(),
+        done,
     )?;
     let rows = table3_rows(&fv);
     let at = result

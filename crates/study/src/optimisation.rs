@@ -19,6 +19,7 @@ use crate::constraints::{
     AxleModels, ConstraintReport, ConstraintSettings, InLoopChecks, evaluate_constraints,
 };
 use crate::error::StudyError;
+use crate::full_vehicle_set::CheckedRuns;
 pub use crate::outcome::{ACTIVE_TOLERANCE, BOUND_TOLERANCE, ConstraintOutcome, VariableRow};
 use crate::outcome::{FrontCheck, check_front, constraint_outcome};
 use crate::problem::{
@@ -515,25 +516,29 @@ pub fn optimise_space<M: KcModel + AxleModels>(
             generations_run: outcome.generation + 1,
             evaluations: outcome.evaluations,
             stopped_early: outcome.stop_reason == StopReason::Observer,
-            full_vehicle: full_vehicle.zip(fv_reference),
+            full_vehicle,
         },
     )
 }
 
 /// The constraints checked inside the loop, if any, and the original car's full-vehicle
-/// values (computed once, for the loop and the final front) when that check is on.
+/// runs (made once, for the loop, the final front and the full-vehicle set) when that check
+/// is on.
 fn in_loop_checks<M>(
     chain: &Chain<M>,
     constraints: &ConstraintSettings,
     kc_original: &kandc_kinematics::VehicleKc,
-) -> (Option<InLoop>, Option<FullVehicleValues>) {
+) -> (Option<InLoop>, Option<CheckedRuns>) {
     let fv = &constraints.full_vehicle;
     let reference = fv.enabled().then(|| measure(&chain.resolved, fv));
     let fv_in_loop = fv.mode == FullVehicleMode::Loop && fv.enabled();
     let in_loop = (constraints.in_loop != InLoopChecks::None || fv_in_loop).then(|| InLoop {
         settings: constraints.clone(),
         original: *kc_original,
-        full_vehicle: reference.clone().filter(|_| fv_in_loop),
+        full_vehicle: reference
+            .as_ref()
+            .filter(|_| fv_in_loop)
+            .map(FullVehicleValues::of),
     });
     (in_loop, reference)
 }
@@ -570,11 +575,8 @@ struct Finished {
     generations_run: usize,
     evaluations: usize,
     stopped_early: bool,
-    /// The full-vehicle check's outcome and the original car's values.
-    full_vehicle: Option<(
-        crate::constraints::full_vehicle::FullVehicleOutcome,
-        FullVehicleValues,
-    )>,
+    /// The full-vehicle check's outcome, the original car's runs in it.
+    full_vehicle: Option<crate::constraints::full_vehicle::FullVehicleOutcome>,
 }
 
 /// The result of a finished run: the comparison, the compliance factors, the original's
@@ -625,8 +627,9 @@ fn finish<M: KcModel + AxleModels>(
         &kc_original,
         &space.candidate(chain, &design_x)?,
     );
-    let full_vehicle = full_vehicle.map(|(outcome, reference)| {
+    let full_vehicle = full_vehicle.map(|outcome| {
         // The original against itself: its own values beside its limits.
+        let reference = FullVehicleValues::of(&outcome.original);
         original_report.values.extend(full_vehicle_constraints(
             &reference,
             &reference,

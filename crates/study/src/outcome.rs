@@ -10,8 +10,10 @@ use crate::constraints::full_vehicle::{
     FullVehicleOutcome, FullVehicleValues, first_passing, full_vehicle_constraints, measure_scaled,
 };
 use crate::constraints::{
-    AxleModels, ConstraintKind, ConstraintReport, ConstraintSettings, evaluate_constraints,
+    AxleModels, ConstraintKind, ConstraintReport, ConstraintSettings, ConstraintValue,
+    evaluate_constraints,
 };
+use crate::full_vehicle_set::CheckedRuns;
 use crate::optimisation::ParetoPoint;
 use crate::problem::Selection;
 use crate::variables::DesignSpace;
@@ -96,11 +98,24 @@ pub(crate) struct FrontCheck {
     pub full_vehicle: Option<FullVehicleOutcome>,
 }
 
+/// One design's full-vehicle constraints and the runs they come from.
+struct FullVehicleCheck {
+    constraints: Vec<ConstraintValue>,
+    runs: CheckedRuns,
+}
+
+impl AsRef<[ConstraintValue]> for FullVehicleCheck {
+    fn as_ref(&self) -> &[ConstraintValue] {
+        &self.constraints
+    }
+}
+
 /// The constraints of every front point `(x, f)` and the chosen point: the first, in the
 /// order of [`crate::choice`], of those that pass every constraint and the full-vehicle check
-/// (when `reference`, the original car's full-vehicle values, is given:
+/// (when `reference`, the original car's full-vehicle runs, is given:
 /// [`crate::constraints::full_vehicle`]); the first in that order when none passes the
-/// full-vehicle check; the point of least violation when none passes the others.
+/// full-vehicle check; the point of least violation when none passes the others. The
+/// full-vehicle outcome keeps the original's and the chosen design's runs.
 #[allow(clippy::too_many_arguments)] // Reason: the run's pieces, each used once.
 pub(crate) fn check_front<M: KcModel + AxleModels>(
     chain: &Chain<M>,
@@ -110,7 +125,7 @@ pub(crate) fn check_front<M: KcModel + AxleModels>(
     selection: Selection,
     original: &[f64; N_OBJECTIVES],
     points: &[(Vec<f64>, [f64; N_OBJECTIVES])],
-    reference: Option<&FullVehicleValues>,
+    reference: Option<&CheckedRuns>,
 ) -> FrontCheck {
     use rayon::prelude::*;
     let mut checked: Vec<(Vec<f64>, [f64; N_OBJECTIVES], ConstraintReport)> = points
@@ -119,7 +134,7 @@ pub(crate) fn check_front<M: KcModel + AxleModels>(
             let report = match space.candidate(chain, x) {
                 Ok(c) => evaluate_constraints(chain, constraints, kc_original, &c),
                 Err(e) => ConstraintReport {
-                    values: vec![crate::constraints::ConstraintValue::missing(e.to_string())],
+                    values: vec![ConstraintValue::missing(e.to_string())],
                 },
             };
             (x.clone(), *f, report)
@@ -151,28 +166,46 @@ pub(crate) fn check_front<M: KcModel + AxleModels>(
     let (chosen, full_vehicle) = match reference.filter(|_| checks.enabled() && !order.is_empty()) {
         None => (order.first().copied(), None),
         Some(reference) => {
+            let reference_values = FullVehicleValues::of(reference);
             let eval = |k: usize| match space.candidate(chain, &checked[k].0) {
-                Ok(c) => full_vehicle_constraints(
-                    &measure_scaled(&chain.resolved, chain.stiffnesses(), &c.scales, checks),
-                    reference,
-                    checks,
-                ),
-                Err(e) => vec![crate::constraints::ConstraintValue::missing(e.to_string())],
+                Ok(c) => {
+                    let runs =
+                        measure_scaled(&chain.resolved, chain.stiffnesses(), &c.scales, checks);
+                    FullVehicleCheck {
+                        constraints: full_vehicle_constraints(
+                            &FullVehicleValues::of(&runs),
+                            &reference_values,
+                            checks,
+                        ),
+                        runs,
+                    }
+                }
+                Err(e) => FullVehicleCheck {
+                    constraints: vec![ConstraintValue::missing(e.to_string())],
+                    runs: CheckedRuns::default(),
+                },
             };
             let (pos, mut done) = first_passing(&order, checks.max_checked, eval);
             // What the choice needed, independent of the batch size.
             done.truncate(pos.map_or(done.len(), |p| p + 1));
             let n = done.len();
-            for (k, values) in done {
-                checked[k].2.values.extend(values);
+            let chosen = order[pos.unwrap_or(0)];
+            let mut chosen_runs = CheckedRuns::default();
+            for (k, check) in done {
+                checked[k].2.values.extend(check.constraints);
+                if k == chosen {
+                    chosen_runs = check.runs;
+                }
             }
             let outcome = FullVehicleOutcome {
                 checks: checks.clone(),
                 checked: n,
                 candidates: if passing.is_empty() { 0 } else { order.len() },
                 passed: pos.is_some(),
+                original: reference.clone(),
+                chosen: chosen_runs,
             };
-            (Some(order[pos.unwrap_or(0)]), Some(outcome))
+            (Some(chosen), Some(outcome))
         }
     };
     let front: Vec<ParetoPoint> = checked

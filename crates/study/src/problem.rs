@@ -255,15 +255,17 @@ impl<'a, M: KcModel + AxleModels> BushingProblem<'a, M> {
             )
         };
         if let Some(reference) = &l.full_vehicle {
-            use crate::constraints::full_vehicle::{full_vehicle_constraints, measure_scaled};
+            use crate::constraints::full_vehicle::{
+                FullVehicleValues, full_vehicle_constraints, measure_scaled,
+            };
             let fv = &l.settings.full_vehicle;
             report.values.extend(full_vehicle_constraints(
-                &measure_scaled(
+                &FullVehicleValues::of(&measure_scaled(
                     &self.chain.resolved,
                     self.chain.stiffnesses(),
                     &c.scales,
                     fv,
-                ),
+                )),
                 reference,
                 fv,
             ));

@@ -16,7 +16,10 @@
 //! A design at these limits is as good as the original, so the report warns of a violated
 //! full-vehicle constraint only, not of one at its limit.
 //!
-//! Both manoeuvres use the study's shortened settings ([`FullVehicleSettings::study`]). A car
+//! Both manoeuvres are the full-vehicle set's, with the study's shortened settings
+//! ([`FullVehicleSettings::study`]), run by the set's own [`CheckedRuns::run`]; the runs of
+//! the original and the chosen design are kept ([`FullVehicleOutcome`]) for the set, which
+//! does not run them again. A car
 //! that cannot be built or whose run fails (the model diverges, the driver loses the car) has
 //! its constraint violated with the failure as its reason; the original's own failure leaves
 //! every candidate's check without a limit to compare with, violated with that reason.
@@ -34,13 +37,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use kandc_dynamics::{Manoeuvre, Metrics};
+use kandc_dynamics::Metrics;
 use kandc_vehicle::{ResolvedVehicle, STANDARD_GRAVITY_M_PER_S2, StiffnessId};
 
 use super::{ConstraintKind, ConstraintValue};
 use crate::error::StudyError;
 use crate::full_vehicle::{FullVehicle, scaled_vehicle};
-use crate::full_vehicle_set::FullVehicleSettings;
+use crate::full_vehicle_set::{CheckedRuns, FullVehicleSettings, Outcome, error_message};
 
 /// Where the full-vehicle constraints are checked (module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -148,62 +151,45 @@ pub struct FullVehicleValues {
     pub lane_change: Option<Result<LaneChangeResult, String>>,
 }
 
-/// A study error with its sources, one line.
-fn message(e: &StudyError) -> String {
-    use std::fmt::Write as _;
-    let mut msg = e.to_string();
-    let mut src = std::error::Error::source(e);
-    while let Some(s) = src {
-        let _ = write!(msg, ": {s}");
-        src = s.source();
+impl FullVehicleValues {
+    /// The values of the runs `runs` (`None` where a run was not made; a failed run's
+    /// message as the reason).
+    #[must_use]
+    pub fn of(runs: &CheckedRuns) -> Self {
+        Self {
+            max_lat_acc_m_per_s2: runs.constant_radius.as_ref().map(|(_, o)| match o {
+                Outcome::Done(Metrics::ConstantRadius(m)) => Ok(m.max_lat_acc_m_per_s2),
+                Outcome::Done(_) => Err("the constant radius gave other metrics".to_owned()),
+                Outcome::Failed(e) => Err(e.clone()),
+            }),
+            lane_change: runs.lane_change.as_ref().map(|(_, o)| match o {
+                Outcome::Done(Metrics::LaneChange(m)) => Ok(LaneChangeResult {
+                    passed: m.passed,
+                    cone_strikes: m.cone_strikes,
+                }),
+                Outcome::Done(_) => Err("the lane change gave other metrics".to_owned()),
+                Outcome::Failed(e) => Err(e.clone()),
+            }),
+        }
     }
-    msg
 }
 
-/// Run the checks `checks` asks for on the vehicle `r` (the two manoeuvres in parallel).
+/// Run the manoeuvres `checks` asks for on the vehicle `r` (the two in parallel); their
+/// values are [`FullVehicleValues::of`] them.
 #[must_use]
-pub fn measure(r: &ResolvedVehicle, checks: &FullVehicleChecks) -> FullVehicleValues {
+pub fn measure(r: &ResolvedVehicle, checks: &FullVehicleChecks) -> CheckedRuns {
     let s = FullVehicleSettings::study();
-    let car = match FullVehicle::of(r) {
-        Ok(car) => car,
-        Err(e) => {
-            let reason = format!("the full-vehicle model cannot be built: {}", message(&e));
-            return FullVehicleValues {
-                max_lat_acc_m_per_s2: checks.max_lat_acc.then(|| Err(reason.clone())),
-                lane_change: checks.lane_change.then_some(Err(reason)),
-            };
-        }
-    };
-    let (ay, lane) = rayon::join(
-        || {
-            checks.max_lat_acc.then(|| {
-                match car.run(&Manoeuvre::ConstantRadius(s.constant_radius), None) {
-                    Ok(r) => match r.metrics {
-                        Metrics::ConstantRadius(m) => Ok(m.max_lat_acc_m_per_s2),
-                        _ => Err("the constant radius gave other metrics".to_owned()),
-                    },
-                    Err(e) => Err(message(&e)),
-                }
-            })
-        },
-        || {
-            checks.lane_change.then(
-                || match car.run(&Manoeuvre::LaneChange(s.lane_change), None) {
-                    Ok(r) => match r.metrics {
-                        Metrics::LaneChange(m) => Ok(LaneChangeResult {
-                            passed: m.passed,
-                            cone_strikes: m.cone_strikes,
-                        }),
-                        _ => Err("the lane change gave other metrics".to_owned()),
-                    },
-                    Err(e) => Err(message(&e)),
-                },
-            )
-        },
-    );
-    FullVehicleValues {
-        max_lat_acc_m_per_s2: ay,
-        lane_change: lane,
+    match FullVehicle::of(r) {
+        Ok(car) => CheckedRuns::run(&car, &s, checks.max_lat_acc, checks.lane_change),
+        Err(e) => CheckedRuns::failed(
+            &s,
+            &format!(
+                "the full-vehicle model cannot be built: {}",
+                error_message(&e)
+            ),
+            checks.max_lat_acc,
+            checks.lane_change,
+        ),
     }
 }
 
@@ -215,16 +201,15 @@ pub fn measure_scaled(
     ids: &[StiffnessId],
     scales: &[f64],
     checks: &FullVehicleChecks,
-) -> FullVehicleValues {
+) -> CheckedRuns {
     match scaled_vehicle(r, ids, scales) {
         Ok(v) => measure(&v, checks),
-        Err(e) => {
-            let reason = format!("the candidate car cannot be built: {}", message(&e));
-            FullVehicleValues {
-                max_lat_acc_m_per_s2: checks.max_lat_acc.then(|| Err(reason.clone())),
-                lane_change: checks.lane_change.then_some(Err(reason)),
-            }
-        }
+        Err(e) => CheckedRuns::failed(
+            &FullVehicleSettings::study(),
+            &format!("the candidate car cannot be built: {}", error_message(&e)),
+            checks.max_lat_acc,
+            checks.lane_change,
+        ),
     }
 }
 
@@ -310,28 +295,29 @@ pub fn full_vehicle_constraints(
 /// parallel; the result does not depend on the number of threads (module doc).
 ///
 /// Returns the position in `order` of the first passing index (`None` when none of the
-/// first `max_checked` passes) and the constraints of every index evaluated, in `order`'s
-/// order (the batch of the passing one may hold later indices, evaluated but not needed).
-pub fn first_passing<F>(
+/// first `max_checked` passes) and what `eval` gave (the constraints, with whatever else it
+/// keeps) for every index evaluated, in `order`'s order (the batch of the passing one may
+/// hold later indices, evaluated but not needed).
+pub fn first_passing<T, F>(
     order: &[usize],
     max_checked: usize,
     eval: F,
-) -> (Option<usize>, Vec<(usize, Vec<ConstraintValue>)>)
+) -> (Option<usize>, Vec<(usize, T)>)
 where
-    F: Fn(usize) -> Vec<ConstraintValue> + Sync,
+    T: AsRef<[ConstraintValue]> + Send,
+    F: Fn(usize) -> T + Sync,
 {
     use rayon::prelude::*;
     let order = &order[..order.len().min(max_checked)];
     let batch = rayon::current_num_threads().max(1);
-    let mut done: Vec<(usize, Vec<ConstraintValue>)> = Vec::with_capacity(order.len());
+    let mut done: Vec<(usize, T)> = Vec::with_capacity(order.len());
     for chunk in order.chunks(batch) {
-        let values: Vec<(usize, Vec<ConstraintValue>)> =
-            chunk.par_iter().map(|&k| (k, eval(k))).collect();
+        let values: Vec<(usize, T)> = chunk.par_iter().map(|&k| (k, eval(k))).collect();
         let start = done.len();
         done.extend(values);
         if let Some(p) = done[start..]
             .iter()
-            .position(|(_, v)| v.iter().all(|c| c.satisfied))
+            .position(|(_, v)| v.as_ref().iter().all(|c| c.satisfied))
         {
             return (Some(start + p), done);
         }
@@ -353,4 +339,10 @@ pub struct FullVehicleOutcome {
     pub candidates: usize,
     /// Whether the chosen design passes the full-vehicle check.
     pub passed: bool,
+    /// The check's runs of the original car (the limits), for the full-vehicle set.
+    #[serde(skip)]
+    pub original: CheckedRuns,
+    /// The check's runs of the chosen design, for the full-vehicle set.
+    #[serde(skip)]
+    pub chosen: CheckedRuns,
 }

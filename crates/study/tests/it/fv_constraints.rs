@@ -32,7 +32,8 @@ fn the_first_design_in_the_choice_order_that_passes_is_chosen_whatever_the_threa
     let front = [p(0.40, 0.80), p(0.44, 0.60)];
     let order = choice_order_in(&front, &p(0.45, 0.55), &ALL_OBJECTIVES);
     assert_eq!(order, vec![0, 1]);
-    let reference = measure_scaled(&chain.resolved, ids, &designs[1], &checks);
+    let reference =
+        FullVehicleValues::of(&measure_scaled(&chain.resolved, ids, &designs[1], &checks));
     let ay0 = match &reference.max_lat_acc_m_per_s2 {
         Some(Ok(a)) => *a,
         other => panic!("the original reaches a lateral acceleration: {other:?}"),
@@ -41,7 +42,7 @@ fn the_first_design_in_the_choice_order_that_passes_is_chosen_whatever_the_threa
     assert!((0.75 * 9.81..0.95 * 9.81).contains(&ay0), "{ay0}");
     let eval = |k: usize| {
         full_vehicle_constraints(
-            &measure_scaled(&chain.resolved, ids, &designs[k], &checks),
+            &FullVehicleValues::of(&measure_scaled(&chain.resolved, ids, &designs[k], &checks)),
             &reference,
             &checks,
         )
