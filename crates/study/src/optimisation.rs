@@ -627,7 +627,7 @@ fn finish<M: KcModel + AxleModels>(
         &kc_original,
         &space.candidate(chain, &design_x)?,
     );
-    let full_vehicle = full_vehicle.map(|outcome| {
+    if let Some(outcome) = &full_vehicle {
         // The original against itself: its own values beside its limits.
         let reference = FullVehicleValues::of(&outcome.original);
         original_report.values.extend(full_vehicle_constraints(
@@ -635,8 +635,7 @@ fn finish<M: KcModel + AxleModels>(
             &reference,
             &constraints.full_vehicle,
         ));
-        outcome
-    });
+    }
     let variables: Vec<VariableRow> = var_names
         .iter()
         .zip(space.bounds())

@@ -1,12 +1,15 @@
 //! The full-vehicle constraints: a hand-built front whose best design by the choice rule
 //! cannot reach the original's lateral acceleration, so that the next one is chosen, and the
-//! same choice with one thread and with two.
+//! same choice with one thread and with two; the full-vehicle set taking the check's runs.
 
+use kandc_dynamics::manoeuvre::LaneChange;
 use kandc_study::choice::choice_order_in;
 use kandc_study::constraints::ConstraintKind;
 use kandc_study::constraints::full_vehicle::{
     FullVehicleChecks, FullVehicleValues, first_passing, full_vehicle_constraints, measure_scaled,
 };
+use kandc_study::full_vehicle::FullVehicle;
+use kandc_study::full_vehicle_set::{CheckedRuns, FullVehicleSettings, Outcome, run_car_reusing};
 use kandc_study::problem::ALL_OBJECTIVES;
 
 /// Objectives `[f1, f2, f3, f4, f5, f6]` trading f1 (minimised) against f4 (maximised).
@@ -192,4 +195,32 @@ fn the_default_study_chooses_a_design_that_passes_the_full_vehicle_check() {
         )[0];
         assert_eq!(passing[first], r.optimisation.chosen);
     }
+}
+
+/// The full-vehicle set takes a run the check made when its definition is the set's and
+/// makes every other run itself. On a car whose every simulation fails at once (a negative
+/// integration step), a taken run keeps the outcome it was given, a run made again fails.
+#[test]
+fn the_set_takes_the_checks_runs_of_its_own_definitions_only() {
+    let mut car = FullVehicle::of(&crate::reference_ctx().chain().resolved).expect("builds");
+    car.simulation.step_s = -1.0;
+    let s = FullVehicleSettings::study();
+    let given = |what: &str| Outcome::Failed(what.to_owned());
+    let faster = LaneChange {
+        speed_m_per_s: s.lane_change.speed_m_per_s + 1.0,
+        ..s.lane_change
+    };
+    let done = CheckedRuns {
+        constant_radius: Some((s.constant_radius, given("the check's constant radius"))),
+        lane_change: Some((faster, given("a faster lane change"))),
+    };
+    let made_again = |o: &Outcome| matches!(o, Outcome::Failed(e) if e.contains("step_s"));
+    let r = run_car_reusing(&car, &s, &done);
+    assert_eq!(r.constant_radius, given("the check's constant radius"));
+    assert!(made_again(&r.lane_change), "{:?}", r.lane_change);
+    assert!(made_again(&r.step), "{:?}", r.step);
+    // Nothing from a check (`mode = "off"`): the set makes every run.
+    let r = run_car_reusing(&car, &s, &CheckedRuns::default());
+    assert!(made_again(&r.constant_radius), "{:?}", r.constant_radius);
+    assert!(made_again(&r.lane_change), "{:?}", r.lane_change);
 }
