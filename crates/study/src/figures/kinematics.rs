@@ -122,7 +122,7 @@ pub fn fig09(ctx: &FigureContext) -> Result<Figure, FigureError> {
     })?;
     Ok(angle_figure(
         ID,
-        "Camber angle vs wheel travel, opposite travel",
+        "Camber angle to the body vs wheel travel, opposite travel",
         "camber to the body (+ top outboard)",
         &rows,
     ))
