@@ -19,10 +19,10 @@
 //! Both manoeuvres are the full-vehicle set's, with the study's shortened settings
 //! ([`FullVehicleSettings::study`]), run by the set's own [`CheckedRuns::run`]; the runs of
 //! the original and the chosen design are kept ([`FullVehicleOutcome`]) for the set, which
-//! does not run them again. A car
-//! that cannot be built or whose run fails (the model diverges, the driver loses the car) has
-//! its constraint violated with the failure as its reason; the original's own failure leaves
-//! every candidate's check without a limit to compare with, violated with that reason.
+//! does not run them again. A car that cannot be built or whose run fails (the model
+//! diverges, the driver loses the car) has its constraint violated with the failure as its
+//! reason; the original's own failure leaves every candidate's check without a limit to
+//! compare with, violated with that reason.
 //!
 //! # Where they are checked
 //!
@@ -174,8 +174,8 @@ impl FullVehicleValues {
     }
 }
 
-/// Run the manoeuvres `checks` asks for on the vehicle `r` (the two in parallel); their
-/// values are [`FullVehicleValues::of`] them.
+/// Run the manoeuvres `checks` asks for on the vehicle `r` (the two in parallel); the
+/// constraints read their values through [`FullVehicleValues::of`].
 #[must_use]
 pub fn measure(r: &ResolvedVehicle, checks: &FullVehicleChecks) -> CheckedRuns {
     let s = FullVehicleSettings::study();
