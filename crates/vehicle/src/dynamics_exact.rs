@@ -1,54 +1,65 @@
 //! The exact-compliance mode of the full-vehicle model: at every evaluation the wheels'
 //! deflections come from the compliance crate's non-linear static equilibrium of each axle
-//! under the present tyre loads, in place of the compliance matrices of
-//! [`crate::dynamics_input`].
+//! at the present travels and under the present tyre loads, in place of the compliance
+//! matrices of [`crate::dynamics_input`].
 //!
-//! Each axle (both sides, the anti-roll bar, the rig's vertical supports holding the wheel
-//! centres at design height) is solved by Newton from the previous evaluation's equilibrium
-//! (so a run costs a few iterations per axle and evaluation), with the ground's forces on the
-//! tyres `Fx`, `Fy` at the contact patches and `Mz` on the upright. The deflections are the
-//! changes of toe, camber and wheel-centre position from the design equilibrium. The wheel is
-//! held at its design height: the travel's own pose change is the kinematic maps'.
+//! Each axle (both sides, the anti-roll bar, the rig's vertical supports at the wheel
+//! centres) has its supports moved to the corners' present travels (left and right apart: in
+//! roll the bar is wound up), and two equilibria are solved by Newton: the unloaded one at
+//! that travel, from the previous unloaded one (solved again only when the travels change;
+//! the fixed point of the deflections and the tyre forces calls several times per
+//! evaluation at one travel), and the loaded one, from the previous loaded one, with the
+//! ground's forces on the tyres `Fx`, `Fy` at the contact patches and `Mz` on the upright.
+//! The deflections are the changes of steer, inclination and wheel-centre position from the
+//! unloaded to the loaded equilibrium ([`crate::dynamics_compliance::deflection`]): the
+//! travel's own pose change, and the bushings' deflection in roll under the spring and bar
+//! forces, stay the kinematic maps'.
+//!
+//! Cost (the `kandc-benches` `dynamics` bench, 0.5 s of a 0.5 Hz sine steer at 100 km/h):
+//! the README's benchmark table has the measurement.
 
-use kandc_compliance::alignment::toe_camber;
-use kandc_compliance::model::Load;
 use kandc_compliance::solver::{Equilibrium, SolverSettings, solve_equilibrium};
 use kandc_compliance::suspension::{Joints, Layout, SuspensionModel};
 use kandc_dynamics::ExactCompliance;
-use nalgebra::Vector3;
 
+use crate::dynamics_compliance::{axle_loads, deflection, set_travel, unloaded};
 use crate::error::Error;
 use crate::suspension::suspension_model;
 use crate::{Axle, ResolvedVehicle};
 
+/// One axle's model with its last equilibria.
+#[derive(Debug, Clone)]
+struct ExactAxle {
+    model: SuspensionModel,
+    /// The travels (left, right; m) of `unloaded`, `None` before the first evaluation.
+    travel_m: Option<[f64; 2]>,
+    /// The unloaded equilibrium at `travel_m`.
+    unloaded: Equilibrium,
+    /// The last loaded equilibrium.
+    loaded: Equilibrium,
+}
+
 /// Both axles' suspension models with their last equilibria.
 #[derive(Debug, Clone)]
 pub struct ExactAxles {
-    models: [SuspensionModel; 2],
-    warm: [Equilibrium; 2],
-    /// Design toe and camber of each corner (fl, fr, rl, rr), rad.
-    design: [(f64, f64); 4],
+    axles: [ExactAxle; 2],
     settings: SolverSettings,
 }
 
 impl ExactAxles {
     /// The two axles of `r` with elastic bushings, at their design equilibria.
     pub fn new(r: &ResolvedVehicle) -> Result<Self, Error> {
-        let front = suspension_model(r, Axle::Front, Layout::Axle, Joints::Bushings)?;
-        let rear = suspension_model(r, Axle::Rear, Layout::Axle, Joints::Bushings)?;
-        let models = [front, rear];
-        let warm = [models[0].design.clone(), models[1].design.clone()];
-        let mut design = [(0.0, 0.0); 4];
-        for (a, m) in models.iter().enumerate() {
-            for (k, c) in m.corners.iter().enumerate().take(2) {
-                let spin = m.design.state.rotation[c.knuckle] * c.spin_axis;
-                design[2 * a + k] = toe_camber(&spin, c.side);
-            }
-        }
+        let axle = |a| -> Result<ExactAxle, Error> {
+            let model = suspension_model(r, a, Layout::Axle, Joints::Bushings)?;
+            Ok(ExactAxle {
+                unloaded: model.design.clone(),
+                loaded: model.design.clone(),
+                travel_m: None,
+                model,
+            })
+        };
         Ok(Self {
-            models,
-            warm,
-            design,
+            axles: [axle(Axle::Front)?, axle(Axle::Rear)?],
             settings: SolverSettings::default(),
         })
     }
@@ -57,48 +68,25 @@ impl ExactAxles {
 impl ExactCompliance for ExactAxles {
     fn deflections(
         &mut self,
-        _travel_m: &[f64; 4],
+        travel_m: &[f64; 4],
         loads: &[[f64; 3]; 4],
     ) -> Result<[[f64; 4]; 4], String> {
         let mut out = [[0.0; 4]; 4];
-        for a in 0..2 {
-            let m = &self.models[a];
-            let applied: Vec<Load> = m
-                .corners
-                .iter()
-                .enumerate()
-                .take(2)
-                .flat_map(|(k, c)| {
-                    let [fx, fy, mz] = loads[2 * a + k];
-                    [
-                        Load {
-                            body: c.knuckle,
-                            at: c.contact_patch,
-                            force: Vector3::new(fx, fy, 0.0),
-                            moment: Vector3::zeros(),
-                        },
-                        Load {
-                            body: c.knuckle,
-                            at: c.wheel_centre,
-                            force: Vector3::zeros(),
-                            moment: Vector3::new(0.0, 0.0, mz),
-                        },
-                    ]
-                })
-                .collect();
-            let eq = solve_equilibrium(&m.model, &applied, &self.warm[a], &self.settings)
-                .map_err(|e| format!("{} axle: {e}", m.axle))?;
-            for (k, c) in m.corners.iter().enumerate().take(2) {
-                let spin = eq.state.rotation[c.knuckle] * c.spin_axis;
-                let (toe, camber) = toe_camber(&spin, c.side);
-                let (toe0, camber0) = self.design[2 * a + k];
-                let d = eq.state.translation[c.knuckle] - m.design.state.translation[c.knuckle];
-                // Steer −toe on the left, +toe on the right; inclination +camber on the left,
-                // −camber on the right.
-                let sign = if k == 0 { 1.0 } else { -1.0 };
-                out[2 * a + k] = [-sign * (toe - toe0), sign * (camber - camber0), d.x, d.y];
+        for (a, axle) in self.axles.iter_mut().enumerate() {
+            let travel = [travel_m[2 * a], travel_m[2 * a + 1]];
+            if axle.travel_m != Some(travel) {
+                set_travel(&mut axle.model, travel);
+                axle.unloaded = unloaded(&axle.model, &axle.unloaded).map_err(|e| e.to_string())?;
+                axle.travel_m = Some(travel);
             }
-            self.warm[a] = eq;
+            let m = &axle.model;
+            let applied = axle_loads(m, &[loads[2 * a], loads[2 * a + 1]]);
+            let eq = solve_equilibrium(&m.model, &applied, &axle.loaded, &self.settings)
+                .map_err(|e| format!("{} axle: {e}", m.axle))?;
+            for k in 0..2 {
+                out[2 * a + k] = deflection(m, k, &axle.unloaded.state, &eq.state);
+            }
+            axle.loaded = eq;
         }
         Ok(out)
     }

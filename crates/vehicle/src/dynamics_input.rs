@@ -8,7 +8,7 @@
 //! | unsprung mass per corner | `[body] unsprung_mass_kg` split between the axles in proportion to the static axle loads (`m_u b / L` front), half to each side, as [`crate::params::nonlinear_tyres`] does |
 //! | sprung-mass centre | at the whole car's `x` (the split keeps the unsprung centre there), height [`crate::params::sprung_cg_height_m`] |
 //! | wheel centre, contact point, toe, camber, spring and damper length, bar link vs travel | the rigid-linkage sweep of each axle (`kandc-kinematics`, ±80 mm, 5 mm steps), fitted by degree-5 polynomials ([`TravelMap::fit`]); right side mirrored; the slopes of toe, camber and the contact point's lateral path corrected to the K&C's roll steer, roll camber and force-based roll centre ([`dynamics_model`]) |
-//! | compliance (steer, inclination per `Fx`, `Fy`, `Mz`; wheel-centre `x`, `y` per `Fx`, `Fy`) | the compliance crate at design: the K&C coefficients of [`kandc_kinematics::AxleKc`] (wheel held at its height) and the wheel-centre compliance matrix ([`kandc_compliance::coefficients::AxleModel::wheel_compliance_6x6`]); constant over travel |
+//! | compliance (steer, inclination, wheel-centre `x`, `y` per `Fx`, `Fy`, `Mz`) | the compliance crate's axle at travel nodes −60 … +60 mm: the local compliance matrix about the unloaded equilibrium with both rig supports at the node's travel, wheel centres held on them ([`crate::dynamics_compliance`]), linear between nodes; at design it is the K&C coefficients of [`kandc_kinematics::AxleKc`]. Against the exact mode ([`crate::dynamics_exact`]) on the ISO 3888-2 lane change: EXACTNUMBERS |
 //! | spring rate, preload; bar rate | the axle's suspension input ([`crate::suspension::suspension_input`]) |
 //! | damper | `[front.damper]`, `[rear.damper]` (linear) |
 //! | steering map | the overall `[steering] ratio` as a linear map (below) |
@@ -43,7 +43,7 @@ use kandc_compliance::suspension::SuspensionInput;
 use kandc_dynamics::VehicleModel;
 use kandc_dynamics::maps::{DamperCurve, SteeringMap, TravelMap, TravelStop};
 use kandc_dynamics::model::{
-    AligningMoment, AntiRollBar, CoilSpring, ComplianceMap, Corner, CornerKinematics, Damper, Side,
+    AligningMoment, AntiRollBar, CoilSpring, Corner, CornerKinematics, Damper, Side,
     SteeringSystem, Wheel,
 };
 use kandc_handling3dof::tyre::CamberStiffness;
@@ -279,10 +279,7 @@ pub fn dynamics_model(r: &ResolvedVehicle) -> Result<VehicleModel, Error> {
         let akc = model
             .coefficients(&model.unit_scales())
             .map_err(Error::compliance(format!("{axle} axle coefficients")))?;
-        let c6 = model
-            .wheel_compliance_6x6(&model.unit_scales())
-            .map_err(Error::compliance(format!("{axle} wheel-centre compliance")))?;
-        let radius = v.tyres.loaded_radius_m;
+        let compliance = crate::dynamics_compliance::compliance_maps(&model.suspension)?;
         let lateral = v.tyres.lateral_tyre(axle)?;
         let (tyre, added_camber, aligning) = match lateral.camber {
             CamberStiffness::PerLoad { per_rad } => (
@@ -387,21 +384,6 @@ pub fn dynamics_model(r: &ResolvedVehicle) -> Result<VehicleModel, Error> {
                 let mut it = v.into_iter();
                 std::array::from_fn(|_| it.next().unwrap_or_else(|| TravelMap::linear(0.0, 0.0)))
             };
-            // Compliance: steer and inclination per force from the K&C coefficients (the same
-            // in vehicle axes on both sides: mirror symmetry), the braking toe as steer
-            // `-toe` on the left, `+toe` on the right; wheel-centre x, y per contact-patch
-            // force from the wheel-centre compliance, the force moved to the wheel centre
-            // (`My = -r Fx`, `Mx = r Fy`).
-            let compliance = [
-                [
-                    -m * akc.braking_compliance_toe_rad_per_n,
-                    akc.lateral_compliance_steer_rad_per_n,
-                    akc.aligning_compliance_steer_rad_per_n_m,
-                ],
-                [0.0, akc.lateral_compliance_camber_rad_per_n, 0.0],
-                [c6[(0, 0)] - radius * c6[(0, 4)], 0.0, 0.0],
-                [0.0, c6[(1, 1)] + radius * c6[(1, 3)], 0.0],
-            ];
             corners.push(Corner {
                 side,
                 unsprung_mass_kg: mu,
@@ -412,7 +394,7 @@ pub fn dynamics_model(r: &ResolvedVehicle) -> Result<VehicleModel, Error> {
                     toe_rad: fit(&maps.travel, &toe, "toe")?,
                     camber_rad: fit(&maps.travel, &camber, "camber")?,
                 },
-                compliance: ComplianceMap::constant(compliance),
+                compliance: compliance[usize::from(side == Side::Right)].clone(),
                 spring: CoilSpring {
                     length_m: spring_map.clone(),
                     rate_n_per_m: spring.rate_n_per_m,

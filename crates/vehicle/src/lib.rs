@@ -72,6 +72,7 @@
 mod chain;
 mod check;
 mod compliance_kc;
+pub mod dynamics_compliance;
 pub mod dynamics_exact;
 pub mod dynamics_input;
 mod error;

@@ -1,16 +1,22 @@
 //! The ISO 3888-2 lane change on the full-vehicle model of the reference sedan: passed at a
 //! speed where the driver's line asks well under the tyres' grip, failed where it asks more
-//! than any tyre gives.
+//! than any tyre gives; and the compliance maps against the exact compliance solve on it.
 
+use kandc_dynamics::controls::Sample;
 use kandc_dynamics::manoeuvre::LaneChange;
-use kandc_dynamics::{Manoeuvre, Metrics, SimulationOptions, VehicleInfo, initial_state, simulate};
+use kandc_dynamics::metrics::LaneChangeMetrics;
+use kandc_dynamics::{
+    Hooks, Manoeuvre, Metrics, SimulationOptions, VehicleInfo, initial_state, simulate_with,
+};
+use kandc_vehicle::dynamics_exact::ExactAxles;
 use kandc_vehicle::dynamics_input::dynamics_model;
 use kandc_vehicle::{STANDARD_GRAVITY_M_PER_S2, evaluate};
 
 use crate::common::SEDAN;
 
-/// The sedan's lane-change metrics at `kmh`.
-fn lane_change(kmh: f64) -> (kandc_dynamics::metrics::LaneChangeMetrics, f64) {
+/// The sedan's lane-change metrics at `kmh`, the line's peak curvature (1/m) and the time
+/// history; with `exact`, the compliance solved exactly at every evaluation.
+fn lane_change_run(kmh: f64, exact: bool) -> (LaneChangeMetrics, f64, Vec<Sample>) {
     let e = evaluate(SEDAN).expect("evaluates");
     let r = &e.resolved;
     let v = &r.vehicle;
@@ -47,7 +53,14 @@ fn lane_change(kmh: f64) -> (kandc_dynamics::metrics::LaneChangeMetrics, f64) {
                 duration_s: run.duration_s,
                 ..SimulationOptions::default()
             };
-            simulate(&model, &init, &mut run.driver, &options).expect("simulates")
+            let mut solver = exact.then(|| ExactAxles::new(r).expect("axles"));
+            let hooks = Hooks {
+                exact: solver
+                    .as_mut()
+                    .map(|s| s as &mut dyn kandc_dynamics::ExactCompliance),
+                ..Hooks::default()
+            };
+            simulate_with(&model, &init, &mut run.driver, &options, hooks).expect("simulates")
         })
         .collect();
     let Metrics::LaneChange(out) = m.metrics(&info, &histories).expect("metrics") else {
@@ -57,6 +70,13 @@ fn lane_change(kmh: f64) -> (kandc_dynamics::metrics::LaneChangeMetrics, f64) {
         .plan(&info)
         .expect("a line")
         .peak_curvature_per_m;
+    let history = histories.into_iter().next().expect("one run");
+    (out, k, history)
+}
+
+/// The sedan's lane-change metrics at `kmh` and the line's peak curvature (1/m).
+fn lane_change(kmh: f64) -> (LaneChangeMetrics, f64) {
+    let (out, k, _) = lane_change_run(kmh, false);
     (out, k)
 }
 
@@ -83,4 +103,35 @@ fn the_sedan_passes_the_lane_change_at_55_kmh_and_fails_at_100() {
     // cones fall.
     let (fast, _) = lane_change(100.0);
     assert!(!fast.passed && fast.cone_strikes > 0);
+}
+
+/// The differences of the exact compliance from the maps on the lane change at `kmh`: peak yaw
+/// rate (deg/s) and peak lateral acceleration (m/s²) of both, the largest lateral distance
+/// between the two paths at equal times (m), and the cones struck by each.
+pub(crate) fn maps_against_exact(kmh: f64) -> ([f64; 2], [f64; 2], f64, [usize; 2]) {
+    let (maps, _, hm) = lane_change_run(kmh, false);
+    let (exact, _, he) = lane_change_run(kmh, true);
+    let dy = hm
+        .iter()
+        .zip(&he)
+        .map(|(a, b)| (a.observation.y_m - b.observation.y_m).abs())
+        .fold(0.0, f64::max);
+    (
+        [maps.peak_yaw_rate_deg_per_s, exact.peak_yaw_rate_deg_per_s],
+        [maps.peak_lat_acc_m_per_s2, exact.peak_lat_acc_m_per_s2],
+        dy,
+        [maps.cone_strikes, exact.cone_strikes],
+    )
+}
+
+#[test]
+fn the_compliance_maps_and_the_exact_solve_agree_on_the_lane_change() {
+    // The study's speed (55 km/h) and the one where the sedan starts to strike cones.
+    for kmh in [55.0, 60.0] {
+        let (yaw, ay, dy, cones) = maps_against_exact(kmh);
+        eprintln!("MEASURE {kmh} yaw {yaw:?} ay {ay:?} dy {dy} cones {cones:?}");
+        assert!((yaw[0] / yaw[1] - 1.0).abs() < 0.02, "{kmh}: {yaw:?}");
+        assert!((ay[0] / ay[1] - 1.0).abs() < 0.02, "{kmh}: {ay:?}");
+        assert!(dy < 0.1, "{kmh}: {dy}");
+    }
 }

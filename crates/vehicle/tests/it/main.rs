@@ -12,4 +12,5 @@ mod null_space;
 mod rig;
 mod templates;
 mod tir;
+mod travel_compliance;
 mod vehicle;
