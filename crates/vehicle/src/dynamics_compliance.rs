@@ -37,8 +37,10 @@
 //! −80 mm) and the ±80 mm kinematic sweep, so the outer matrices held beyond ±60 mm cover
 //! travel that only the stops reach. The spacing is the one at which the map's linear
 //! interpolation stays within a small fraction of the variation: on the reference sedan the
-//! matrix at ±15 mm (half-way between nodes) differs from the interpolated one by less than
-//! 1 % of the entry's size (`crates/vehicle/tests/it/travel_compliance.rs` measures it).
+//! interpolated matrix half-way between nodes differs from the equilibrium's slopes there by
+//! at most 1.5 % of the row's largest entry (the front's steer per aligning moment at
+//! −45 mm, which falls from 9.5e-5 to 5.4e-5 rad/(N m) between −60 mm and design), 0.8 % on
+//! the rear (`crates/vehicle/tests/it/travel_compliance.rs` measures it).
 
 use kandc_compliance::alignment::{toe_camber, toe_camber_gradients};
 use kandc_compliance::assembly::assemble;

@@ -129,9 +129,15 @@ fn the_compliance_maps_and_the_exact_solve_agree_on_the_lane_change() {
     // The study's speed (55 km/h) and the one where the sedan starts to strike cones.
     for kmh in [55.0, 60.0] {
         let (yaw, ay, dy, cones) = maps_against_exact(kmh);
-        eprintln!("MEASURE {kmh} yaw {yaw:?} ay {ay:?} dy {dy} cones {cones:?}");
-        assert!((yaw[0] / yaw[1] - 1.0).abs() < 0.02, "{kmh}: {yaw:?}");
-        assert!((ay[0] / ay[1] - 1.0).abs() < 0.02, "{kmh}: {ay:?}");
-        assert!(dy < 0.1, "{kmh}: {dy}");
+        // Measured (maps, exact): at 55 km/h peak yaw rate 32.57, 32.50 deg/s (+0.23 %),
+        // peak lateral acceleration 7.559, 7.553 m/s^2 (+0.08 %), paths at most 3.5 mm
+        // apart, no cone; at 60 km/h 34.82, 34.79 deg/s (+0.08 %), 8.545, 8.548 m/s^2
+        // (-0.04 %), 7.7 mm, one cone each. The maps are the tangent at each node's
+        // unloaded equilibrium in heave; the exact solve follows the loads' non-linearity,
+        // the bar wound up in roll and the load on the other wheel of the axle.
+        assert!((yaw[0] / yaw[1] - 1.0).abs() < 0.005, "{kmh}: {yaw:?}");
+        assert!((ay[0] / ay[1] - 1.0).abs() < 0.005, "{kmh}: {ay:?}");
+        assert!(dy < 0.02, "{kmh}: {dy}");
+        assert_eq!(cones[0], cones[1], "{kmh}");
     }
 }

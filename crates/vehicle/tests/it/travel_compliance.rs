@@ -203,10 +203,9 @@ fn the_exact_mode_at_a_travel_is_the_matrix_at_that_travel_for_small_loads() {
             for row in 0..4 {
                 let want: f64 = (0..3).map(|c| m[row][c] * small[i][c]).sum();
                 let size: f64 = (0..3).map(|c| (m[row][c] * small[i][c]).abs()).sum();
-                // Measured: within 0.7 % of the terms' size in heave (the loads' own
-                // non-linearity; the rear's lateral wheel-centre motion, whose terms cancel,
-                // is the largest), 0.4 % in roll, where the bar wound up between the sides and
-                // the matrices of heave at each wheel's travel differ a little more.
+                // Measured: within 0.7 % of the terms' size in heave and in roll (the
+                // loads' own non-linearity and, in roll, the bar wound up between the sides,
+                // which the matrices of heave at each wheel's travel do not see).
                 assert!(
                     (d[i][row] - want).abs() <= 0.01 * size,
                     "{travel:?} corner {i} row {row}: {} vs {want}",
