@@ -181,8 +181,11 @@ fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
     };
     let st = steady_state(&model, u, ay, &options).expect("steady");
     let gain = st.yaw_rate_rad_per_s / st.pinion_rad;
-    // Measured -0.01 % (see `sedan_with_linear_assumptions` for each step); roll +0.58 %
-    // (0.2503 deg against the linear 0.2488 deg).
+    // Measured -0.43 % with the compliance matrices along the travel, whose every entry is
+    // the axle's tangent (-0.01 % with the former constant matrix of the K&C coefficients,
+    // the linear model's own compliances, and zeros elsewhere; see
+    // `sedan_with_linear_assumptions` for each step); roll +0.58 % (0.2502 deg against the
+    // linear 0.2488 deg).
     assert!(
         (gain / linear_gain - 1.0).abs() < 0.02,
         "full {gain:.6} vs linear {linear_gain:.6}"
@@ -288,8 +291,10 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
         );
     }
     // (b) The models through the same estimator and the same output (full against linear
-    // H1, sprung-centre lateral acceleration): measured f1 -0.19 %, f2 +0.35 %, f3 -2.83 %,
-    // f4 +1.40 %, f5 +0.39 %, f6 +1.78 %. The sprung centre's `e φ''` is 2.2 % of `a_y` at
+    // H1, sprung-centre lateral acceleration): measured f1 -0.59 %, f2 +0.39 %, f3 -2.94 %,
+    // f4 +1.45 %, f5 +0.13 %, f6 +1.36 % (with the former constant compliance matrix -0.19,
+    // +0.35, -2.83, +1.40, +0.39, +1.78 %, which the next figures were measured with). The
+    // sprung centre's `e φ''` is 2.2 % of `a_y` at
     // 0.5 Hz (against the analytic response with the linear model's own `a_y` f2 and f6 move
     // by that much, f5 by 2.7 %). With the full spin inertia: -0.91, +3.07, -4.49, +2.87,
     // -0.56, +3.27 % (the wheels' gyroscopic roll moment, `sedan_with_linear_assumptions`).
