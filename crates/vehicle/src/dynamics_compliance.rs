@@ -25,6 +25,11 @@
 //! `kandc_compliance::alignment::toe_camber_gradients`), the wheel centre's translation
 //! directly (the upright's reference point is the wheel centre).
 //!
+//! Every entry is the tangent's, also those that the K&C coefficients do not define and
+//! that a matrix built from them alone leaves at zero: inclination per `Fx` and per `Mz`,
+//! wheel-centre `x` per `Fy` and `Mz`, `y` per `Fx` and `Mz` (on the sedan's front the
+//! inclination per braking force, 6.0 µrad/N at design, is as large as the steer per it).
+//!
 //! The wheel centres stay on their supports under the load: the travel is the full-vehicle
 //! model's own coordinate, and what a tyre force does to it (anti-dive, jacking) comes from
 //! the contact point's kinematic path; a compliance with the wheel free to move vertically
@@ -34,13 +39,18 @@
 //!
 //! −60, −30, 0, +30, +60 mm: inside the bump and rebound stops' clearances
 //! ([`crate::dynamics_input::BUMP_STOP`] +70 mm, [`crate::dynamics_input::REBOUND_STOP`]
-//! −80 mm) and the ±80 mm kinematic sweep, so the outer matrices held beyond ±60 mm cover
-//! travel that only the stops reach. The spacing is the one at which the map's linear
-//! interpolation stays within a small fraction of the variation: on the reference sedan the
-//! interpolated matrix half-way between nodes differs from the equilibrium's slopes there by
-//! at most 1.5 % of the row's largest entry (the front's steer per aligning moment at
-//! −45 mm, which falls from 9.5e-5 to 5.4e-5 rad/(N m) between −60 mm and design), 0.8 % on
-//! the rear (`crates/vehicle/tests/it/travel_compliance.rs` measures it).
+//! −80 mm) and the ±80 mm kinematic sweep; beyond ±60 mm the end matrices are held, within
+//! 10 mm of the bump stop's contact and 20 mm of the rebound stop's. Between nodes the map
+//! interpolates linearly ([`ComplianceMap::at`]); the spacing keeps that within a small
+//! fraction of the variation: on the reference sedan the interpolated matrix half-way
+//! between nodes differs from the equilibrium's slopes there by at most 1.5 % of the row's
+//! largest entry (the front's steer per aligning moment at −45 mm), 0.8 % on the rear
+//! (`crates/vehicle/tests/it/travel_compliance.rs` measures it).
+//!
+//! What varies (the sedan's left front, −60 mm / design / +60 mm): steer per lateral force
+//! −7.2 / −5.0 / −3.6 µrad/N, per braking or driving force 10.6 / 6.4 / 3.1 µrad/N, per
+//! aligning moment 95 / 54 / 35 µrad/(N m); the rear's steer per longitudinal force changes
+//! sign through design (1.7 / 0.2 / −1.0 µrad/N on the left).
 
 use kandc_compliance::alignment::{toe_camber, toe_camber_gradients};
 use kandc_compliance::assembly::assemble;

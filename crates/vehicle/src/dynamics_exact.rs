@@ -18,7 +18,7 @@
 //! Cost: per evaluation one loaded solve per axle and step of the fixed point, and one
 //! unloaded solve per axle at each new travel (every Runge–Kutta stage); 1.3–2× the former
 //! mode, which held the wheels at design height with one solve per axle and evaluation, and
-//! some 150–300× the maps (the `kandc-benches` `dynamics` bench, 0.5 s of a 0.5 Hz sine steer
+//! some 150–400× the maps (the `kandc-benches` `dynamics` bench, 0.5 s of a 0.5 Hz sine steer
 //! at 100 km/h; the README's benchmark table has the measurement).
 
 use kandc_compliance::solver::{Equilibrium, SolverSettings, solve_equilibrium};
