@@ -83,14 +83,17 @@
 //! than 0.005 points at small amplitude, measured on the model linearised about the
 //! straight run (whose f1, f3, f4 match the swept sine's: the estimator is not in the gap).
 //! With these imposed (the spin inertia cut to a tenth, the roll axis made horizontal by
-//! the contact paths' slopes) the steady yaw gain agrees to 0.01 % and the roll to 0.5 %.
+//! the contact paths' slopes) the steady yaw gain agrees to 0.4 % and the roll to 0.5 %
+//! (0.01 % in the gain with a compliance of the K&C coefficients alone, the linear model's
+//! own; the builder's matrices are the axle's whole tangent along the travel, with the
+//! inclination per braking force and the wheel-centre motions the linear model lacks).
 //! f1…f6 are compared with the linear model simulated on
 //! the same input record and read by the same swept-sine H1 estimate (which on the linear
 //! model is within 0.3 % of its analytic response), with the linear model's lateral
 //! acceleration taken at the sprung mass centre as this model records it (`a_y − e φ''`,
-//! `e` the centre's height above the roll axis: 2.2 % of `a_y` at 0.5 Hz): f1 −0.06 %,
-//! f2 +0.37 %, f3 −0.57 %, f4 +0.73 %, f5 +0.87 %, f6 +0.27 % (with the roll axis
-//! inclined as built f3 is −2.83 % and f4 +1.40 %). The yaw and roll inertias and the roll
+//! `e` the centre's height above the roll axis: 2.2 % of `a_y` at 0.5 Hz): f1 −0.46 %,
+//! f2 +0.41 %, f3 −0.68 %, f4 +0.78 %, f5 +0.60 %, f6 −0.14 % (with the roll axis
+//! inclined as built f3 is −2.94 % and f4 +1.45 %). The yaw and roll inertias and the roll
 //! damping agree; what is left on f3 is a sum of small terms of both signs (a tenth of the
 //! spin inertia, the wheel-centre compliance, the tyres' vertical compliance and the 40 kg
 //! of unsprung mass that remain, each a few tenths of a point).

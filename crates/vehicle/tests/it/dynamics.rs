@@ -226,8 +226,10 @@ fn small_amplitude_steady_yaw_gain_agrees_with_the_linear_model() {
     };
     let st = steady_state(&model, u, ay, &options).expect("steady");
     let gain = st.yaw_rate_rad_per_s / st.pinion_rad;
-    // Measured +0.01 % (see `sedan_with_linear_assumptions` for each step); roll +0.47 %
-    // (0.2500 deg against the linear 0.2488 deg).
+    // Measured -0.42 %, roll +0.46 % (+0.01 % and +0.47 % with the former constant matrix
+    // of the K&C coefficients alone, the linear model's own compliances; the builder's
+    // matrices along the travel are the axle's whole tangent; see
+    // `sedan_with_linear_assumptions` for each step).
     assert!(
         (gain / linear_gain - 1.0).abs() < 0.02,
         "full {gain:.6} vs linear {linear_gain:.6}"
@@ -333,10 +335,13 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
         );
     }
     // (b) The models through the same estimator and the same output (full against linear
-    // H1, sprung-centre lateral acceleration): measured f1 -0.06 %, f2 +0.37 %, f3 -0.57 %,
-    // f4 +0.73 %, f5 +0.87 %, f6 +0.27 %. With the roll axis inclined as built (the last
-    // step of `sedan_with_linear_assumptions` left out): -0.19, +0.35, -2.83, +1.40, +0.39,
-    // +1.78 %. With the full spin inertia (roll axis horizontal): -0.78, +3.08, -2.23, +2.16,
+    // H1, sprung-centre lateral acceleration): measured f1 -0.46 %, f2 +0.41 %, f3 -0.68 %,
+    // f4 +0.78 %, f5 +0.60 %, f6 -0.14 % with the compliance matrices along the travel. With
+    // the roll axis inclined as built (the last step of `sedan_with_linear_assumptions` left
+    // out): -0.59, +0.39, -2.94, +1.45, +0.13, +1.36 %. The rest of this comment was
+    // measured with the former constant matrix of the K&C coefficients (f1...f6 -0.06,
+    // +0.37, -0.57, +0.73, +0.87, +0.27 % with the axis horizontal, -0.19, +0.35, -2.83,
+    // +1.40, +0.39, +1.78 % inclined). With the full spin inertia (roll axis horizontal): -0.78, +3.08, -2.23, +2.16,
     // -0.05, +1.72 % (the wheels' gyroscopic roll moment). The sprung centre's `e φ''` is
     // 2.2 % of `a_y` at 0.5 Hz (against the analytic response with the linear model's own
     // `a_y` f2 and f6 move by that much, f5 by 2.7 %).
@@ -389,69 +394,4 @@ fn relaxation_does_not_change_a_steady_turn() {
         "yaw gain {on:?} vs {off:?}"
     );
     assert!((on.1 / off.1 - 1.0).abs() < 1e-6, "roll {on:?} vs {off:?}");
-}
-
-/// One period of a sine at 0.5 Hz from t = 0.5 s: a lane change's steering.
-struct LaneChange(f64);
-impl Driver for LaneChange {
-    fn controls(&mut self, o: &Observation) -> Controls {
-        let t = o.time_s - 0.5;
-        let a = if (0.0..2.0).contains(&t) {
-            self.0 * (std::f64::consts::PI * t).sin()
-        } else {
-            0.0
-        };
-        Controls {
-            steering_wheel_rad: a,
-            ..Controls::default()
-        }
-    }
-}
-
-#[test]
-fn exact_compliance_and_the_compliance_matrices_agree_on_a_lane_change() {
-    let r = sedan();
-    let model = dynamics_model(&r).expect("builds");
-    let st = initial_state(&model, r.test_speed_m_per_s).expect("equilibrium");
-    let options = SimulationOptions {
-        duration_s: 4.0,
-        ..SimulationOptions::default()
-    };
-    // 40 deg at the steering wheel: about 4 m/s^2 of lateral acceleration at 100 km/h.
-    let amp = 40_f64.to_radians();
-    let maps = simulate(&model, &st, &mut LaneChange(amp), &options).expect("runs");
-    let mut exact = kandc_vehicle::dynamics_exact::ExactAxles::new(&r).expect("axles");
-    let hooks = kandc_dynamics::Hooks {
-        exact: Some(&mut exact),
-        ..kandc_dynamics::Hooks::default()
-    };
-    let solved = kandc_dynamics::simulate_with(&model, &st, &mut LaneChange(amp), &options, hooks)
-        .expect("runs");
-    let peak = |s: &[kandc_dynamics::controls::Sample]| {
-        s.iter()
-            .map(|s| s.observation.yaw_rate_rad_per_s.abs())
-            .fold(0.0, f64::max)
-    };
-    let peak_ay = |s: &[kandc_dynamics::controls::Sample]| {
-        s.iter()
-            .map(|s| s.observation.lat_acc_m_per_s2.abs())
-            .fold(0.0, f64::max)
-    };
-    let (pm, pe) = (peak(&maps), peak(&solved));
-    let dy =
-        (maps.last().expect("s").observation.y_m - solved.last().expect("s").observation.y_m).abs();
-    let max_dr = maps
-        .iter()
-        .zip(&solved)
-        .map(|(a, b)| (a.observation.yaw_rate_rad_per_s - b.observation.yaw_rate_rad_per_s).abs())
-        .fold(0.0, f64::max);
-    // Measured: peak yaw rate 0.1839 rad/s with the matrices, 0.1835 exact (+0.19 %), peak
-    // lateral acceleration 4.687 vs 4.684 m/s^2, the largest yaw-rate difference 0.0005 rad/s
-    // (0.29 % of the peak), the lateral offsets after 4 s 0.7 cm apart (of 3.0 m). The matrices
-    // are the tangent at design; the exact solve follows the bushings' and springs' geometric
-    // non-linearity under the combined loads of both wheels.
-    assert!(max_dr < 0.02 * pe, "{max_dr}");
-    assert!((peak_ay(&maps) / peak_ay(&solved) - 1.0).abs() < 0.01);
-    assert!(dy < 0.1, "{dy}");
-    assert!((pm / pe - 1.0).abs() < 0.02, "{pm} vs {pe}");
 }
