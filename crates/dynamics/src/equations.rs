@@ -112,6 +112,45 @@ pub(crate) struct Settings<'a> {
     pub(crate) tyres: TyreForces,
     pub(crate) relaxation: bool,
     pub(crate) exact: Option<&'a mut dyn ExactCompliance>,
+    /// The model's quantities that no state changes, looked up once per run.
+    constants: Constants,
+}
+
+impl<'a> Settings<'a> {
+    pub(crate) fn new(
+        model: &VehicleModel,
+        tyres: TyreForces,
+        relaxation: bool,
+        exact: Option<&'a mut dyn ExactCompliance>,
+    ) -> Self {
+        Self {
+            tyres,
+            relaxation,
+            exact,
+            constants: Constants::of(model),
+        }
+    }
+}
+
+/// Per-corner values of the model at zero travel, the same for every evaluation.
+struct Constants {
+    /// The rigid wheel radius of the kinematic maps (the contact point's depth below the
+    /// wheel centre at zero travel), m.
+    rigid_radius_m: [f64; 4],
+    /// The spring's length at zero travel, m.
+    spring_length_m: [f64; 4],
+}
+
+impl Constants {
+    fn of(model: &VehicleModel) -> Self {
+        let c = &model.corners;
+        Self {
+            rigid_radius_m: std::array::from_fn(|i| {
+                c[i].kinematics.contact_from_centre_m[2].eval(0.0).0.abs()
+            }),
+            spring_length_m: std::array::from_fn(|i| c[i].spring.length_m.eval(0.0).0),
+        }
+    }
 }
 
 fn skew(r: &Vector3<f64>) -> Matrix3<f64> {
@@ -314,7 +353,8 @@ pub(crate) fn derivative(
     settings: &mut Settings<'_>,
 ) -> Result<Evaluated, DynamicsError> {
     let x = &state.x;
-    let rot = state.rotation();
+    let attitude = state.attitude();
+    let rot = attitude.rotation;
     let rt = rot.inverse();
     let v = state.velocity_m_per_s();
     let w = state.angular_velocity_rad_per_s();
@@ -356,7 +396,7 @@ pub(crate) fn derivative(
         let jp = g.jw + g.dd;
         let v_p = v + w.cross(&p) + jp * sd;
         let p_z = z_cg + (rot * p).z;
-        let r_rigid = c.kinematics.contact_from_centre_m[2].eval(0.0).0.abs();
+        let r_rigid = settings.constants.rigid_radius_m[i];
         let pen = (c.wheel.free_radius_m - r_rigid) - p_z;
         let fz = c.wheel.vertical_stiffness_n_per_m * pen.max(0.0);
         let re = (z_cg + (rot * g.r).z).max(1e-3);
@@ -416,7 +456,13 @@ pub(crate) fn derivative(
             loads[i] = [fb.x, fb.y, f.2];
         }
     }
-    // Compliance deflections.
+    // Compliance deflections, with each corner's compliance matrix at its travel looked up
+    // once per evaluation (the fixed point below applies it several times).
+    let compliance: [[[f64; 3]; 4]; 4] = if full && settings.exact.is_none() {
+        std::array::from_fn(|i| model.corners[i].compliance.at(state.travel_m(i)))
+    } else {
+        [[[0.0; 3]; 4]; 4]
+    };
     let mut deflect = |loads: &[[f64; 3]; 4]| -> Result<[[f64; 4]; 4], DynamicsError> {
         if !full {
             Ok([[0.0; 4]; 4])
@@ -427,7 +473,7 @@ pub(crate) fn derivative(
                 .map_err(|message| DynamicsError::Compliance { time_s, message })
         } else {
             Ok(std::array::from_fn(|i| {
-                let m = model.corners[i].compliance.at(state.travel_m(i));
+                let m = &compliance[i];
                 std::array::from_fn(|r| (0..3).map(|k| m[r][k] * loads[i][k]).sum())
             }))
         }
@@ -603,7 +649,7 @@ pub(crate) fn derivative(
         // Suspension forces on the travel coordinate.
         let mut q = 0.0;
         let (len, dlen) = c.spring.length_m.eval(s);
-        let len0 = c.spring.length_m.eval(0.0).0;
+        let len0 = settings.constants.spring_length_m[i];
         q += (c.spring.preload_n + c.spring.rate_n_per_m * (len0 - len)) * dlen;
         q -= c.parallel_rate_n_per_m * s;
         let (_, dl_d) = c.damper.length_m.eval(s);
@@ -674,9 +720,8 @@ pub(crate) fn derivative(
     let wdot = acc.fixed_rows::<3>(3).into_owned();
     // Kinematics: earth-frame position rate and ZYX Euler-angle rates (Kane & Levinson 1985,
     // ch. 2: body-three 1-2-3 angular velocity relations written for ψ-θ-φ).
-    let (phi, theta, _) = state.angles_rad();
-    let (sphi, cphi) = phi.sin_cos();
-    let (stheta, ctheta) = theta.sin_cos();
+    let (sphi, cphi) = attitude.roll_sin_cos;
+    let (stheta, ctheta) = attitude.pitch_sin_cos;
     dx.fixed_rows_mut::<3>(ix::POS).copy_from(&(rot * v));
     dx[ix::ANGLES] = w.x + (w.y * sphi + w.z * cphi) * stheta / ctheta;
     dx[ix::ANGLES + 1] = w.y * cphi - w.z * sphi;

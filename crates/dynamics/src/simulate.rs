@@ -177,11 +177,7 @@ pub fn initial_state(model: &VehicleModel, speed_m_per_s: f64) -> Result<State, 
         ix::TRAVEL_RATE + 3,
     ];
     let controls = Controls::default();
-    let mut settings = Settings {
-        tyres: TyreForces::VerticalOnly,
-        relaxation: false,
-        exact: None,
-    };
+    let mut settings = Settings::new(model, TyreForces::VerticalOnly, false, None);
     let mut res = |s: &State| -> Result<nalgebra::SVector<f64, 7>, DynamicsError> {
         let e = derivative(model, s, &controls, 0.0, 0.0, &mut settings)?;
         Ok(nalgebra::SVector::<f64, 7>::from_fn(|k, _| {
@@ -297,11 +293,7 @@ pub fn simulate_with(
         exact,
         state: mut on_state,
     } = hooks;
-    let mut settings = Settings {
-        tyres: options.tyres,
-        relaxation: options.relaxation,
-        exact,
-    };
+    let mut settings = Settings::new(model, options.tyres, options.relaxation, exact);
     let h = options.step_s;
     // Reason: positive and bounded (checked by substeps).
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]

@@ -1,6 +1,6 @@
 //! The state vector of the model and its layout.
 
-use nalgebra::{Rotation3, SVector, Vector3};
+use nalgebra::{Matrix3, Rotation3, SVector, Vector3};
 
 /// Number of state variables.
 pub const N_STATE: usize = 34;
@@ -60,8 +60,34 @@ impl State {
     /// Body-to-earth rotation `R = Rz(ψ) Ry(θ) Rx(φ)`.
     #[must_use]
     pub fn rotation(&self) -> Rotation3<f64> {
+        self.attitude().rotation
+    }
+
+    /// The rotation of [`State::rotation`] with the sines and cosines of roll and pitch it
+    /// is built from (the Euler-angle rates need them too): one `sin_cos` per angle.
+    pub(crate) fn attitude(&self) -> Attitude {
         let (phi, theta, psi) = self.angles_rad();
-        Rotation3::from_euler_angles(phi, theta, psi)
+        let (sr, cr) = phi.sin_cos();
+        let (sp, cp) = theta.sin_cos();
+        let (sy, cy) = psi.sin_cos();
+        // R = Rz(ψ) Ry(θ) Rx(φ) written out, term for term as nalgebra's
+        // `Rotation3::from_euler_angles` forms it.
+        let rotation = Rotation3::from_matrix_unchecked(Matrix3::new(
+            cy * cp,
+            cy * sp * sr - sy * cr,
+            cy * sp * cr + sy * sr,
+            sy * cp,
+            sy * sp * sr + cy * cr,
+            sy * sp * cr - cy * sr,
+            -sp,
+            cp * sr,
+            cp * cr,
+        ));
+        Attitude {
+            rotation,
+            roll_sin_cos: (sr, cr),
+            pitch_sin_cos: (sp, cp),
+        }
     }
 
     /// Body-frame velocity of the sprung mass's centre, m/s.
@@ -105,4 +131,14 @@ impl State {
     pub fn pinion_rate_rad_per_s(&self) -> f64 {
         self.x[ix::PINION_RATE]
     }
+}
+
+/// The body's attitude: its rotation and the sines and cosines of roll and pitch.
+pub(crate) struct Attitude {
+    /// Body-to-earth rotation `R = Rz(ψ) Ry(θ) Rx(φ)`.
+    pub(crate) rotation: Rotation3<f64>,
+    /// `(sin φ, cos φ)` of the roll angle.
+    pub(crate) roll_sin_cos: (f64, f64),
+    /// `(sin θ, cos θ)` of the pitch angle.
+    pub(crate) pitch_sin_cos: (f64, f64),
 }
