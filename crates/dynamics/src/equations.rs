@@ -246,6 +246,7 @@ fn tyre_forces(
 /// A wheel's axes at its present steer and lean: the spin axis (body frame), the road-plane
 /// heading `h` and lateral `l` directions (earth frame), the contact point's forward speed
 /// `Vcx` along `h` and its lateral speed `Vcy` along `l`, and the TYDEX inclination.
+#[derive(Clone, Copy)]
 struct WheelAxes {
     axis: Vector3<f64>,
     h: Vector3<f64>,
@@ -512,12 +513,20 @@ pub(crate) fn derivative(
         };
         (fx, fy + dfy, mz)
     };
+    // The fixed point's last step: the deflected wheels' axes, the slips they give and the
+    // forces there, at the deflections of the accepted loads. Pass 2 takes them as they are
+    // (the forces at the deflections the geometry uses), with no further deflection update
+    // or tyre evaluation.
+    let mut last: [Option<(WheelAxes, f64, f64, (f64, f64, f64))>; 4] = [None; 4];
     if full {
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
         let mut change = f64::INFINITY;
         let tolerance =
             COMPLIANCE_TOLERANCE * (1.0 + pass.iter().map(|p| p.fz).fold(0.0, f64::max));
-        for _ in 0..COMPLIANCE_ITERATIONS {
+        for iteration in 0..COMPLIANCE_ITERATIONS {
+            if iteration > 0 {
+                deflections = deflect(&loads)?;
+            }
             change = 0.0_f64;
             for (i, c) in model.corners.iter().enumerate() {
                 let pp = &pass[i];
@@ -525,24 +534,25 @@ pub(crate) fn derivative(
                 deflected.delta += deflections[i][0];
                 deflected.lean += deflections[i][1];
                 let ax = wheel_axes(&deflected);
+                let kappa = if pp.lag.0 {
+                    x[ix::KAPPA + i]
+                } else {
+                    ax.kappa(&deflected, state.spin_rad_per_s(i))
+                };
+                let alpha = if pp.lag.1 {
+                    x[ix::ALPHA + i]
+                } else {
+                    ax.alpha()
+                };
                 let f = if pp.lag.0 && pp.lag.1 {
                     camber_increment(i, pp, ax.gamma_t)
                 } else {
-                    let kappa = if pp.lag.0 {
-                        x[ix::KAPPA + i]
-                    } else {
-                        ax.kappa(&deflected, state.spin_rad_per_s(i))
-                    };
-                    let alpha = if pp.lag.1 {
-                        x[ix::ALPHA + i]
-                    } else {
-                        ax.alpha()
-                    };
                     tyre_forces(&c.wheel, pp.fz, kappa, alpha, ax.gamma_t, ax.vcx)
                         .map_err(tyre_err)?
                 };
                 let fb = rt * (ax.h * f.0 + ax.l * f.1);
                 let g = [fb.x, fb.y, f.2];
+                last[i] = Some((ax, kappa, alpha, f));
                 let now = loads[i];
                 let slope = match previous[i] {
                     Some((f_old, g_old)) if (now[1] - f_old).abs() > 1e-9 => {
@@ -556,7 +566,6 @@ pub(crate) fn derivative(
                 change = change.max((0..3).map(|k| (next[k] - now[k]).abs()).fold(0.0, f64::max));
                 loads[i] = next;
             }
-            deflections = deflect(&loads)?;
             if change <= tolerance {
                 break;
             }
@@ -600,23 +609,20 @@ pub(crate) fn derivative(
         let pp = &mut pass[i];
         pp.delta += dfl[0];
         pp.lean += dfl[1];
-        let ax = wheel_axes(pp);
+        // The deflected wheel's axes and forces: the fixed point's last step (the relaxed
+        // slips' first-order camber increment, or the tyre at the slips that do not lag);
+        // without slip forces the undeflected wheel.
+        let (ax, (fx_w, fy_w, mz)) = match last[i] {
+            Some((ax, kappa, alpha, f)) => {
+                pp.kappa = kappa;
+                pp.alpha = alpha;
+                (ax, f)
+            }
+            None => (wheel_axes(pp), pp.forces),
+        };
+        // The kinematic slips the relaxed ones follow.
         let (alpha_k, kappa_k) = (ax.alpha(), ax.kappa(pp, spin));
-        let (gamma_t, vcx, h, l) = (ax.gamma_t, ax.vcx, ax.h, ax.l);
-        let (mut fx_w, mut fy_w, mut mz) = pp.forces;
-        if full && pp.lag.0 && pp.lag.1 {
-            // Relaxed slips: the inclination deflection's first-order increment, as in the
-            // fixed point above.
-            (fx_w, fy_w, mz) = camber_increment(i, pp, gamma_t);
-        } else if full {
-            // The deflected wheel: a slip that does not lag sees it; evaluate again.
-            let kappa = if pp.lag.0 { x[ix::KAPPA + i] } else { kappa_k };
-            let alpha = if pp.lag.1 { x[ix::ALPHA + i] } else { alpha_k };
-            (fx_w, fy_w, mz) =
-                tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, vcx).map_err(tyre_err)?;
-            pp.kappa = kappa;
-            pp.alpha = alpha;
-        }
+        let (vcx, h, l) = (ax.vcx, ax.h, ax.l);
         // First-order relaxation (Pacejka 2012, ch. 7; the rate form of
         // `kandc_tyre::RelaxedSlip`): σ dκ'/dt = |Vx| (κ − κ').
         if pp.lag.0 {
