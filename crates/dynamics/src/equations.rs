@@ -366,8 +366,11 @@ pub(crate) fn derivative(
         .map
         .steer(steer.rack_per_pinion_rad_m * state.pinion_rad());
 
-    let geo: [Geometry; 4] =
-        std::array::from_fn(|i| geometry(&model.corners[i], state.travel_m(i)));
+    // Written out, not `array::from_fn`: each corner's geometry is then built in its place
+    // in the array (through `from_fn` every one was copied three times, 4 % of the
+    // instructions of an evaluation).
+    let at = |i: usize| geometry(&model.corners[i], state.travel_m(i));
+    let geo: [Geometry; 4] = [at(0), at(1), at(2), at(3)];
     // A wheel whose contact point moves backwards relative to its heading (a slip angle
     // beyond ±π/2) belongs to a car that has spun: the run has left the model's range.
     let tyre_err = |e: kandc_tyre::Error| match e {
