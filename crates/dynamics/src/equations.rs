@@ -288,6 +288,16 @@ impl WheelAxes {
     }
 }
 
+/// A deflected wheel as the compliance fixed point last evaluated it: its axes, the slips
+/// the tyre saw (`κ`, `α`, rad) and the forces `(Fx, Fy, Mz)` (N, N m; road-plane axes).
+#[derive(Clone, Copy)]
+struct Deflected {
+    axes: WheelAxes,
+    kappa: f64,
+    alpha: f64,
+    forces: (f64, f64, f64),
+}
+
 /// Per-corner intermediate values between the two passes.
 #[derive(Clone, Copy, Default)]
 struct Pass {
@@ -520,7 +530,7 @@ pub(crate) fn derivative(
     // forces there, at the deflections of the accepted loads. Pass 2 takes them as they are
     // (the forces at the deflections the geometry uses), with no further deflection update
     // or tyre evaluation.
-    let mut last: [Option<(WheelAxes, f64, f64, (f64, f64, f64))>; 4] = [None; 4];
+    let mut last: [Option<Deflected>; 4] = [None; 4];
     if full {
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
         let mut change = f64::INFINITY;
@@ -555,7 +565,12 @@ pub(crate) fn derivative(
                 };
                 let fb = rt * (ax.h * f.0 + ax.l * f.1);
                 let g = [fb.x, fb.y, f.2];
-                last[i] = Some((ax, kappa, alpha, f));
+                last[i] = Some(Deflected {
+                    axes: ax,
+                    kappa,
+                    alpha,
+                    forces: f,
+                });
                 let now = loads[i];
                 let slope = match previous[i] {
                     Some((f_old, g_old)) if (now[1] - f_old).abs() > 1e-9 => {
@@ -616,10 +631,10 @@ pub(crate) fn derivative(
         // slips' first-order camber increment, or the tyre at the slips that do not lag);
         // without slip forces the undeflected wheel.
         let (ax, (fx_w, fy_w, mz)) = match last[i] {
-            Some((ax, kappa, alpha, f)) => {
-                pp.kappa = kappa;
-                pp.alpha = alpha;
-                (ax, f)
+            Some(d) => {
+                pp.kappa = d.kappa;
+                pp.alpha = d.alpha;
+                (d.axes, d.forces)
             }
             None => (wheel_axes(pp), pp.forces),
         };
