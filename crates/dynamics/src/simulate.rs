@@ -24,6 +24,21 @@
 //! halving of the step as the method's order says. Every run is stable at every one of these
 //! steps (4 ms is not a divisor of the 10 ms control period). 2 ms is the largest of them that
 //! keeps every metric within 0.1 % of the fine runs, hence the default.
+//!
+//! What limits the step is the accuracy of the fastest mode, the steering column (60 Hz,
+//! damping ratio 0.25 with the vehicle crate's defaults: `|λ h|` = 0.76 at 2 ms, 1.9 at
+//! 5 ms), not its stability and not the wheel spin. With relaxation the spin and the relaxed
+//! slip ratio form a mode of `ω² = Kxκ R² / (Iw σκ)`, about 120 rad/s (19 Hz) at the sedan's
+//! front static load (`Kxκ` ≈ 80 kN, `σκ` ≈ 0.62 m, `R` ≈ 0.33 m, `Iw` = 0.95 kg m²),
+//! `|λ h|` = 0.24 at 2 ms; without relaxation the spin's time constant `Iw V / (Kxκ R²)` is
+//! 3.0 ms at 100 km/h and 0.9 ms at 30 km/h (`|λ h|` = 2.2 at 2 ms, inside the method's 2.8).
+//! Measured on ISO 7401 steps of 20° (4 s against 0.25 ms runs) at 30, 100 and 180 km/h: at
+//! 2 ms the lateral acceleration deviates by 3.5–4.7e-4 of its peak and the yaw rate by
+//! 1–4e-5 (2.6–3.2e-2 and 4–7e-4 at 5 ms); with the column's inertia ten times larger
+//! (19 Hz) by 4e-5 and 4–9e-6 (1.5e-3 and 1.5–3.5e-4 at 5 ms); with the wheels' spin
+//! inertia ten times larger as with the default. A longer step at the same accuracy would
+//! need the column integrated apart from the rest, and even a 19 Hz column leaves four times
+//! today's deviation at 5 ms, so the step stays.
 
 use nalgebra::Vector3;
 
