@@ -112,6 +112,45 @@ pub(crate) struct Settings<'a> {
     pub(crate) tyres: TyreForces,
     pub(crate) relaxation: bool,
     pub(crate) exact: Option<&'a mut dyn ExactCompliance>,
+    /// The model's quantities that no state changes, looked up once per run.
+    constants: Constants,
+}
+
+impl<'a> Settings<'a> {
+    pub(crate) fn new(
+        model: &VehicleModel,
+        tyres: TyreForces,
+        relaxation: bool,
+        exact: Option<&'a mut dyn ExactCompliance>,
+    ) -> Self {
+        Self {
+            tyres,
+            relaxation,
+            exact,
+            constants: Constants::of(model),
+        }
+    }
+}
+
+/// Per-corner values of the model at zero travel, the same for every evaluation.
+struct Constants {
+    /// The rigid wheel radius of the kinematic maps (the contact point's depth below the
+    /// wheel centre at zero travel), m.
+    rigid_radius_m: [f64; 4],
+    /// The spring's length at zero travel, m.
+    spring_length_m: [f64; 4],
+}
+
+impl Constants {
+    fn of(model: &VehicleModel) -> Self {
+        let c = &model.corners;
+        Self {
+            rigid_radius_m: std::array::from_fn(|i| {
+                c[i].kinematics.contact_from_centre_m[2].eval(0.0).0.abs()
+            }),
+            spring_length_m: std::array::from_fn(|i| c[i].spring.length_m.eval(0.0).0),
+        }
+    }
 }
 
 fn skew(r: &Vector3<f64>) -> Matrix3<f64> {
@@ -207,6 +246,7 @@ fn tyre_forces(
 /// A wheel's axes at its present steer and lean: the spin axis (body frame), the road-plane
 /// heading `h` and lateral `l` directions (earth frame), the contact point's forward speed
 /// `Vcx` along `h` and its lateral speed `Vcy` along `l`, and the TYDEX inclination.
+#[derive(Clone, Copy)]
 struct WheelAxes {
     axis: Vector3<f64>,
     h: Vector3<f64>,
@@ -246,6 +286,16 @@ impl WheelAxes {
     fn kappa(&self, pp: &Pass, spin: f64) -> f64 {
         (spin * pp.re - self.vcx) / self.slip_speed()
     }
+}
+
+/// A deflected wheel as the compliance fixed point last evaluated it: its axes, the slips
+/// the tyre saw (`κ`, `α`, rad) and the forces `(Fx, Fy, Mz)` (N, N m; road-plane axes).
+#[derive(Clone, Copy)]
+struct Deflected {
+    axes: WheelAxes,
+    kappa: f64,
+    alpha: f64,
+    forces: (f64, f64, f64),
 }
 
 /// Per-corner intermediate values between the two passes.
@@ -314,7 +364,8 @@ pub(crate) fn derivative(
     settings: &mut Settings<'_>,
 ) -> Result<Evaluated, DynamicsError> {
     let x = &state.x;
-    let rot = state.rotation();
+    let attitude = state.attitude();
+    let rot = attitude.rotation;
     let rt = rot.inverse();
     let v = state.velocity_m_per_s();
     let w = state.angular_velocity_rad_per_s();
@@ -325,8 +376,11 @@ pub(crate) fn derivative(
         .map
         .steer(steer.rack_per_pinion_rad_m * state.pinion_rad());
 
-    let geo: [Geometry; 4] =
-        std::array::from_fn(|i| geometry(&model.corners[i], state.travel_m(i)));
+    // Written out, not `array::from_fn`: each corner's geometry is then built in its place
+    // in the array (through `from_fn` every one was copied three times, 4 % of the
+    // instructions of an evaluation).
+    let at = |i: usize| geometry(&model.corners[i], state.travel_m(i));
+    let geo: [Geometry; 4] = [at(0), at(1), at(2), at(3)];
     // A wheel whose contact point moves backwards relative to its heading (a slip angle
     // beyond ±π/2) belongs to a car that has spun: the run has left the model's range.
     let tyre_err = |e: kandc_tyre::Error| match e {
@@ -356,7 +410,7 @@ pub(crate) fn derivative(
         let jp = g.jw + g.dd;
         let v_p = v + w.cross(&p) + jp * sd;
         let p_z = z_cg + (rot * p).z;
-        let r_rigid = c.kinematics.contact_from_centre_m[2].eval(0.0).0.abs();
+        let r_rigid = settings.constants.rigid_radius_m[i];
         let pen = (c.wheel.free_radius_m - r_rigid) - p_z;
         let fz = c.wheel.vertical_stiffness_n_per_m * pen.max(0.0);
         let re = (z_cg + (rot * g.r).z).max(1e-3);
@@ -416,7 +470,13 @@ pub(crate) fn derivative(
             loads[i] = [fb.x, fb.y, f.2];
         }
     }
-    // Compliance deflections.
+    // Compliance deflections, with each corner's compliance matrix at its travel looked up
+    // once per evaluation (the fixed point below applies it several times).
+    let compliance: [[[f64; 3]; 4]; 4] = if full && settings.exact.is_none() {
+        std::array::from_fn(|i| model.corners[i].compliance.at(state.travel_m(i)))
+    } else {
+        [[[0.0; 3]; 4]; 4]
+    };
     let mut deflect = |loads: &[[f64; 3]; 4]| -> Result<[[f64; 4]; 4], DynamicsError> {
         if !full {
             Ok([[0.0; 4]; 4])
@@ -427,7 +487,7 @@ pub(crate) fn derivative(
                 .map_err(|message| DynamicsError::Compliance { time_s, message })
         } else {
             Ok(std::array::from_fn(|i| {
-                let m = model.corners[i].compliance.at(state.travel_m(i));
+                let m = &compliance[i];
                 std::array::from_fn(|r| (0..3).map(|k| m[r][k] * loads[i][k]).sum())
             }))
         }
@@ -466,12 +526,20 @@ pub(crate) fn derivative(
         };
         (fx, fy + dfy, mz)
     };
+    // The fixed point's last step: the deflected wheels' axes, the slips they give and the
+    // forces there, at the deflections of the accepted loads. Pass 2 takes them as they are
+    // (the forces at the deflections the geometry uses), with no further deflection update
+    // or tyre evaluation.
+    let mut last: [Option<Deflected>; 4] = [None; 4];
     if full {
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
         let mut change = f64::INFINITY;
         let tolerance =
             COMPLIANCE_TOLERANCE * (1.0 + pass.iter().map(|p| p.fz).fold(0.0, f64::max));
-        for _ in 0..COMPLIANCE_ITERATIONS {
+        for iteration in 0..COMPLIANCE_ITERATIONS {
+            if iteration > 0 {
+                deflections = deflect(&loads)?;
+            }
             change = 0.0_f64;
             for (i, c) in model.corners.iter().enumerate() {
                 let pp = &pass[i];
@@ -479,24 +547,30 @@ pub(crate) fn derivative(
                 deflected.delta += deflections[i][0];
                 deflected.lean += deflections[i][1];
                 let ax = wheel_axes(&deflected);
+                let kappa = if pp.lag.0 {
+                    x[ix::KAPPA + i]
+                } else {
+                    ax.kappa(&deflected, state.spin_rad_per_s(i))
+                };
+                let alpha = if pp.lag.1 {
+                    x[ix::ALPHA + i]
+                } else {
+                    ax.alpha()
+                };
                 let f = if pp.lag.0 && pp.lag.1 {
                     camber_increment(i, pp, ax.gamma_t)
                 } else {
-                    let kappa = if pp.lag.0 {
-                        x[ix::KAPPA + i]
-                    } else {
-                        ax.kappa(&deflected, state.spin_rad_per_s(i))
-                    };
-                    let alpha = if pp.lag.1 {
-                        x[ix::ALPHA + i]
-                    } else {
-                        ax.alpha()
-                    };
                     tyre_forces(&c.wheel, pp.fz, kappa, alpha, ax.gamma_t, ax.vcx)
                         .map_err(tyre_err)?
                 };
                 let fb = rt * (ax.h * f.0 + ax.l * f.1);
                 let g = [fb.x, fb.y, f.2];
+                last[i] = Some(Deflected {
+                    axes: ax,
+                    kappa,
+                    alpha,
+                    forces: f,
+                });
                 let now = loads[i];
                 let slope = match previous[i] {
                     Some((f_old, g_old)) if (now[1] - f_old).abs() > 1e-9 => {
@@ -510,7 +584,6 @@ pub(crate) fn derivative(
                 change = change.max((0..3).map(|k| (next[k] - now[k]).abs()).fold(0.0, f64::max));
                 loads[i] = next;
             }
-            deflections = deflect(&loads)?;
             if change <= tolerance {
                 break;
             }
@@ -554,23 +627,20 @@ pub(crate) fn derivative(
         let pp = &mut pass[i];
         pp.delta += dfl[0];
         pp.lean += dfl[1];
-        let ax = wheel_axes(pp);
+        // The deflected wheel's axes and forces: the fixed point's last step (the relaxed
+        // slips' first-order camber increment, or the tyre at the slips that do not lag);
+        // without slip forces the undeflected wheel.
+        let (ax, (fx_w, fy_w, mz)) = match last[i] {
+            Some(d) => {
+                pp.kappa = d.kappa;
+                pp.alpha = d.alpha;
+                (d.axes, d.forces)
+            }
+            None => (wheel_axes(pp), pp.forces),
+        };
+        // The kinematic slips the relaxed ones follow.
         let (alpha_k, kappa_k) = (ax.alpha(), ax.kappa(pp, spin));
-        let (gamma_t, vcx, h, l) = (ax.gamma_t, ax.vcx, ax.h, ax.l);
-        let (mut fx_w, mut fy_w, mut mz) = pp.forces;
-        if full && pp.lag.0 && pp.lag.1 {
-            // Relaxed slips: the inclination deflection's first-order increment, as in the
-            // fixed point above.
-            (fx_w, fy_w, mz) = camber_increment(i, pp, gamma_t);
-        } else if full {
-            // The deflected wheel: a slip that does not lag sees it; evaluate again.
-            let kappa = if pp.lag.0 { x[ix::KAPPA + i] } else { kappa_k };
-            let alpha = if pp.lag.1 { x[ix::ALPHA + i] } else { alpha_k };
-            (fx_w, fy_w, mz) =
-                tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, vcx).map_err(tyre_err)?;
-            pp.kappa = kappa;
-            pp.alpha = alpha;
-        }
+        let (vcx, h, l) = (ax.vcx, ax.h, ax.l);
         // First-order relaxation (Pacejka 2012, ch. 7; the rate form of
         // `kandc_tyre::RelaxedSlip`): σ dκ'/dt = |Vx| (κ − κ').
         if pp.lag.0 {
@@ -603,7 +673,7 @@ pub(crate) fn derivative(
         // Suspension forces on the travel coordinate.
         let mut q = 0.0;
         let (len, dlen) = c.spring.length_m.eval(s);
-        let len0 = c.spring.length_m.eval(0.0).0;
+        let len0 = settings.constants.spring_length_m[i];
         q += (c.spring.preload_n + c.spring.rate_n_per_m * (len0 - len)) * dlen;
         q -= c.parallel_rate_n_per_m * s;
         let (_, dl_d) = c.damper.length_m.eval(s);
@@ -674,9 +744,8 @@ pub(crate) fn derivative(
     let wdot = acc.fixed_rows::<3>(3).into_owned();
     // Kinematics: earth-frame position rate and ZYX Euler-angle rates (Kane & Levinson 1985,
     // ch. 2: body-three 1-2-3 angular velocity relations written for ψ-θ-φ).
-    let (phi, theta, _) = state.angles_rad();
-    let (sphi, cphi) = phi.sin_cos();
-    let (stheta, ctheta) = theta.sin_cos();
+    let (sphi, cphi) = attitude.roll_sin_cos;
+    let (stheta, ctheta) = attitude.pitch_sin_cos;
     dx.fixed_rows_mut::<3>(ix::POS).copy_from(&(rot * v));
     dx[ix::ANGLES] = w.x + (w.y * sphi + w.z * cphi) * stheta / ctheta;
     dx[ix::ANGLES + 1] = w.y * cphi - w.z * sphi;
