@@ -45,7 +45,8 @@
 //! force by the camber stiffness once (a first-order step of the fixed point, whose
 //! remainder is of order `(Kyγ Cγ)²` ≈ 1e-5 for a passenger car). A slip that does not lag
 //! (relaxation off) sees the deflected wheel at once: deflection and forces are then solved
-//! together, by secant steps to a fixed point (one plain step would leave an error of the
+//! together, by secant steps to a fixed point, continued by Broyden's method where they do not
+//! converge (one plain step would leave an error of the
 //! order of the compliance factor `C s`, 0.3 on the sedan's front axle).
 
 use kandc_tyre::{Pac2002, SlipInput};
@@ -60,8 +61,10 @@ use crate::state::{N_STATE, State, ix};
 const SLIP_SPEED_FLOOR_M_PER_S: f64 = 0.5;
 /// Smoothing rate of the brake torque's sign, rad/s.
 const BRAKE_SMOOTHING_RAD_PER_S: f64 = 0.1;
-/// Most steps of the fixed point of the compliance deflections and the tyre forces.
+/// Most secant steps of the fixed point of the compliance deflections and the tyre forces.
 const COMPLIANCE_ITERATIONS: usize = 20;
+/// Most further steps by Broyden's method where the secant steps have not converged.
+const BROYDEN_ITERATIONS: usize = 40;
 /// Largest change of a tyre load (N or N m) at which the compliance fixed point stops, as a
 /// fraction of the largest wheel load plus 1 N: a millionth of the forces acting.
 const COMPLIANCE_TOLERANCE: f64 = 1e-6;
@@ -533,10 +536,13 @@ pub(crate) fn derivative(
     let mut last: [Option<Deflected>; 4] = [None; 4];
     if full {
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
+        // Broyden's method's state per corner (after the secant steps): the inverse Jacobian
+        // estimate of the residual `g(F) − F`, and the last loads and residual.
+        let mut broyden: [Option<(Matrix3<f64>, Vector3<f64>, Vector3<f64>)>; 4] = [None; 4];
         let mut change = f64::INFINITY;
         let tolerance =
             COMPLIANCE_TOLERANCE * (1.0 + pass.iter().map(|p| p.fz).fold(0.0, f64::max));
-        for iteration in 0..COMPLIANCE_ITERATIONS {
+        for iteration in 0..COMPLIANCE_ITERATIONS + BROYDEN_ITERATIONS {
             if iteration > 0 {
                 deflections = deflect(&loads)?;
             }
@@ -579,8 +585,33 @@ pub(crate) fn derivative(
                     _ => 0.0,
                 };
                 previous[i] = Some((now[1], g[1]));
-                let next: [f64; 3] =
-                    std::array::from_fn(|k| now[k] + (g[k] - now[k]) / (1.0 - slope));
+                let next: [f64; 3] = if iteration < COMPLIANCE_ITERATIONS {
+                    std::array::from_fn(|k| now[k] + (g[k] - now[k]) / (1.0 - slope))
+                } else {
+                    // The secant steps move all three loads by the lateral force's slope; where
+                    // the compliance couples them otherwise (a soft axle's inclination per
+                    // braking force, say) they may not contract. Broyden's method (Burden &
+                    // Faires, *Numerical Analysis*, §10.3; the inverse update by the
+                    // Sherman–Morrison formula) learns the 3×3 coupling from the steps,
+                    // starting from the secant's last estimate `−I / (1 − c)`.
+                    let (f, r) = (Vector3::from(now), Vector3::from(g) - Vector3::from(now));
+                    let h = match broyden[i] {
+                        Some((h, f_old, r_old)) => {
+                            let (step, dr) = (f - f_old, r - r_old);
+                            let hy = h * dr;
+                            let denominator = step.dot(&hy);
+                            if denominator.abs() > 1e-300 && denominator.is_finite() {
+                                h + (step - hy) * (step.transpose() * h) / denominator
+                            } else {
+                                h
+                            }
+                        }
+                        None => -Matrix3::identity() / (1.0 - slope),
+                    };
+                    broyden[i] = Some((h, f, r));
+                    let next = f - h * r;
+                    [next.x, next.y, next.z]
+                };
                 change = change.max((0..3).map(|k| (next[k] - now[k]).abs()).fold(0.0, f64::max));
                 loads[i] = next;
             }
@@ -592,7 +623,7 @@ pub(crate) fn derivative(
             return Err(DynamicsError::ComplianceNotConverged {
                 time_s,
                 change_n: change,
-                iterations: COMPLIANCE_ITERATIONS,
+                iterations: COMPLIANCE_ITERATIONS + BROYDEN_ITERATIONS,
             });
         }
     }

@@ -102,8 +102,13 @@
 //! same with and without it (within 1e-6, a test).
 //! Each wheel's compliance deflection and its tyre forces are solved together as a fixed
 //! point (a slip that does not lag sees the deflected wheel, a relaxed one the deflected
-//! inclination through the first-order camber thrust `Kyγ Δγ`); one that does not converge
-//! to a millionth of the largest wheel load is [`DynamicsError::ComplianceNotConverged`].
+//! inclination through the first-order camber thrust `Kyγ Δγ`), by secant steps in the
+//! lateral force and, where 20 of those have not converged (a very soft axle whose
+//! compliance couples the three loads), by up to 40 further steps of Broyden's method; one
+//! that does not converge to a millionth of the largest wheel load is
+//! [`DynamicsError::ComplianceNotConverged`]. A wheel whose compliance steers it into its
+//! force with a linear loop gain above one settles, if at all, only where its tyre's slope
+//! has fallen below the inverse compliance: past the peak, the wheel flopped over (a test).
 //!
 //! # Units and conventions
 //!

@@ -71,11 +71,13 @@ fn straight_running_at_constant_speed_stays_straight() {
 
 /// A wheel whose compliance steer feeds its own lateral force back with a loop gain above
 /// one, `C Kα > 1` (left wheel: steer positive left per Fy positive left; `Kα` about
-/// 48 kN/rad at 4 kN here, `C` 1e-4 rad/N, a gain of about 5), has no deflection that the
-/// fixed point of deflection and force can settle on: the run stops with the typed error
-/// instead of carrying on with unconverged forces.
+/// 48 kN/rad at 4 kN here, `C` 1e-4 rad/N, a gain of about 5), has no stable deflection in
+/// the tyre's linear range: the quasi-static fixed point `Fy = Fy(α0 + C Fy)` is stable only
+/// where `C dFy/dα < 1`, i.e. where the tyre's slope has fallen below `1/C` = 10 kN/rad, past
+/// its peak. The run either stops with the typed error, or its wheels settle there (flopped
+/// over into their own forces), never on an unconverged point.
 #[test]
-fn a_compliance_loop_gain_above_one_is_a_typed_error() {
+fn a_compliance_loop_gain_above_one_settles_past_the_peak_or_is_a_typed_error() {
     let run = |steer_per_n: f64| {
         let mut model = crate::common::vehicle();
         for c in &mut model.corners {
@@ -101,12 +103,34 @@ fn a_compliance_loop_gain_above_one_is_a_typed_error() {
     // The same compliance turned against the force (a loop gain of about −5) settles.
     let stable = run(-1e-4);
     assert!(stable.is_ok(), "{:?}", stable.as_ref().err());
-    let r = run(1e-4);
-    assert!(
-        matches!(
-            r,
-            Err(kandc_dynamics::DynamicsError::ComplianceNotConverged { .. })
-        ),
-        "{r:?}"
-    );
+    let compliance = 1e-4;
+    match run(compliance) {
+        Err(kandc_dynamics::DynamicsError::ComplianceNotConverged { .. }) => {}
+        Err(e) => panic!("another error: {e}"),
+        Ok(samples) => {
+            let tyre = crate::common::tyre();
+            let last = samples.last().expect("samples");
+            let fy = |fz_n: f64, slip_angle_rad: f64| {
+                tyre.evaluate(&kandc_tyre::SlipInput {
+                    fz_n,
+                    slip_ratio: 0.0,
+                    slip_angle_rad,
+                    camber_rad: 0.0,
+                    speed_m_per_s: 20.0,
+                })
+                .expect("evaluates")
+                .forces
+                .fy_n
+            };
+            for w in &last.wheels[..2] {
+                let (fz, a) = (w.fz_n, w.slip_angle_rad.abs());
+                // The slope of the tyre's own curve at the settled slip, by central
+                // differences, and at zero slip (the linear loop gain).
+                let h = 1e-4;
+                let slope = |a: f64| ((fy(fz, a + h) - fy(fz, a - h)) / (2.0 * h)).abs();
+                assert!(compliance * slope(0.0) > 2.0, "{}", slope(0.0));
+                assert!(compliance * slope(a) < 1.0, "{} at {a}", slope(a));
+            }
+        }
+    }
 }

@@ -70,18 +70,16 @@ fn the_first_design_in_the_choice_order_that_passes_is_chosen_whatever_the_threa
         .expect("checked");
     // The limit is the original's value less 1 %, a lower bound.
     assert!((ay.limit - 0.99 * ay0).abs() < 1e-12 && !ay.upper);
-    // The soft front (its compliance steer and inclination fifty times the original's) is
-    // rejected either way: it loses about a quarter of the grip (measured 6.53 against
-    // 8.52 m/s^2 with the compliance of the K&C coefficients alone), or, with the axle's
-    // whole tangent along the travel (its cross terms: inclination per braking force,
-    // wheel-centre motions), the wheels' compliance fixed point stops converging on the way
-    // to the limit (measured at 28.8 s of the speed ramp): the linear compliance is then
-    // far outside its validity, and the check records the failed run as not satisfied.
-    assert!(!ay.satisfied, "{ay:?}");
-    match ay.value {
-        Some(v) => assert!(v < 0.9 * ay0, "{v} vs {ay0}"),
-        None => assert!(ay.note.is_some(), "a failed run says why: {ay:?}"),
-    }
+    // The soft front (its compliance steer and inclination fifty times the original's) loses
+    // about a quarter of the grip (measured 6.34 against 8.60 m/s^2; 6.53 against 8.52 with
+    // the compliance of the K&C coefficients alone): far below the limit. It needs the
+    // Broyden steps of the wheels' compliance fixed point: with the axle's whole tangent
+    // (inclination per braking force, wheel-centre motions) the secant steps alone stop
+    // converging on the way to the limit (at 28.8 s of the speed ramp).
+    let v = ay
+        .value
+        .unwrap_or_else(|| panic!("the soft car runs: {ay:?}"));
+    assert!(v < 0.9 * ay0 && !ay.satisfied, "{v} vs {ay0}");
     // The original against itself passes every full-vehicle constraint.
     assert!(one.1[1].1.iter().all(|c| c.satisfied), "{:?}", one.1[1].1);
 }
