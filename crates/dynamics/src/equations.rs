@@ -65,6 +65,9 @@ const BRAKE_SMOOTHING_RAD_PER_S: f64 = 0.1;
 const COMPLIANCE_ITERATIONS: usize = 20;
 /// Most further steps by Broyden's method where the secant steps have not converged.
 const BROYDEN_ITERATIONS: usize = 40;
+/// A corner's state in Broyden's steps of the compliance fixed point: the inverse Jacobian
+/// estimate of the residual `g(F) − F`, the last loads `F` and the last residual.
+type BroydenStep = (Matrix3<f64>, Vector3<f64>, Vector3<f64>);
 /// Largest change of a tyre load (N or N m) at which the compliance fixed point stops, as a
 /// fraction of the largest wheel load plus 1 N: a millionth of the forces acting.
 const COMPLIANCE_TOLERANCE: f64 = 1e-6;
@@ -538,7 +541,7 @@ pub(crate) fn derivative(
         let mut previous: [Option<(f64, f64)>; 4] = [None; 4];
         // Broyden's method's state per corner (after the secant steps): the inverse Jacobian
         // estimate of the residual `g(F) − F`, and the last loads and residual.
-        let mut broyden: [Option<(Matrix3<f64>, Vector3<f64>, Vector3<f64>)>; 4] = [None; 4];
+        let mut broyden: [Option<BroydenStep>; 4] = [None; 4];
         let mut change = f64::INFINITY;
         let tolerance =
             COMPLIANCE_TOLERANCE * (1.0 + pass.iter().map(|p| p.fz).fold(0.0, f64::max));
