@@ -341,8 +341,8 @@ fn small_amplitude_objectives_agree_with_the_linear_model() {
     // out): -0.59, +0.39, -2.94, +1.45, +0.13, +1.36 %. The rest of this comment was
     // measured with the former constant matrix of the K&C coefficients (f1...f6 -0.06,
     // +0.37, -0.57, +0.73, +0.87, +0.27 % with the axis horizontal, -0.19, +0.35, -2.83,
-    // +1.40, +0.39, +1.78 % inclined). With the full spin inertia (roll axis horizontal): -0.78, +3.08, -2.23, +2.16,
-    // -0.05, +1.72 % (the wheels' gyroscopic roll moment). The sprung centre's `e φ''` is
+    // +1.40, +0.39, +1.78 % inclined). With the full spin inertia (roll axis horizontal):
+    // -0.78, +3.08, -2.23, +2.16, -0.05, +1.72 % (the wheels' gyroscopic roll moment). The sprung centre's `e φ''` is
     // 2.2 % of `a_y` at 0.5 Hz (against the analytic response with the linear model's own
     // `a_y` f2 and f6 move by that much, f5 by 2.7 %).
     // Neither the estimator nor the amplitude is in these differences: the full model
