@@ -54,7 +54,7 @@
 
 use kandc_compliance::alignment::{toe_camber, toe_camber_gradients};
 use kandc_compliance::assembly::assemble;
-use kandc_compliance::model::{Anchor, Constraint, Load, State};
+use kandc_compliance::model::{Anchor, Load, State};
 use kandc_compliance::solver::{Equilibrium, SolverSettings, kkt_matrix, solve_equilibrium};
 use kandc_compliance::suspension::SuspensionModel;
 use kandc_dynamics::model::ComplianceMap;
@@ -64,16 +64,6 @@ use crate::error::Error;
 
 /// Travels of the compliance matrix nodes, m (wheel centre's rise above design; module docs).
 pub const COMPLIANCE_NODES_M: [f64; 5] = [-0.06, -0.03, 0.0, 0.03, 0.06];
-
-/// Move the axle's rig supports to the travels `travel_m` (left, right; m, the wheel centres'
-/// rise above design along the supports' direction).
-pub fn set_travel(axle: &mut SuspensionModel, travel_m: [f64; 2]) {
-    for (k, &c) in axle.supports.iter().enumerate().take(2) {
-        if let Constraint::Support { offset_m, .. } = &mut axle.model.constraints[c] {
-            *offset_m = travel_m[k];
-        }
-    }
-}
 
 /// The dead loads on the axle's uprights for each corner's `[Fx, Fy, Mz]` (left, right): the
 /// ground's forces on the tyres `Fx`, `Fy` (N, axle axes) at the contact patches and the
@@ -194,7 +184,7 @@ pub fn unloaded_along(axle: &SuspensionModel, travel_m: &[f64]) -> Result<Vec<Eq
     let mut at = axle.clone();
     for i in order {
         let s = travel_m[i];
-        set_travel(&mut at, [s, s]);
+        at.set_support_travels(&[s, s]);
         let eq = unloaded(&at, if s >= 0.0 { &up } else { &down })?;
         if s >= 0.0 {
             up = eq.clone();
@@ -213,7 +203,7 @@ pub fn compliance_maps(axle: &SuspensionModel) -> Result<[ComplianceMap; 2], Err
     let mut left = Vec::with_capacity(eqs.len());
     let mut right = Vec::with_capacity(eqs.len());
     for (&s, eq) in COMPLIANCE_NODES_M.iter().zip(&eqs) {
-        set_travel(&mut at, [s, s]);
+        at.set_support_travels(&[s, s]);
         let [l, r] = local_matrices(&at, eq)?;
         left.push(l);
         right.push(r);

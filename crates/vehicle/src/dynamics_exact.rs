@@ -25,7 +25,7 @@ use kandc_compliance::solver::{Equilibrium, SolverSettings, solve_equilibrium};
 use kandc_compliance::suspension::{Joints, Layout, SuspensionModel};
 use kandc_dynamics::ExactCompliance;
 
-use crate::dynamics_compliance::{axle_loads, deflection, set_travel, unloaded};
+use crate::dynamics_compliance::{axle_loads, deflection, unloaded};
 use crate::error::Error;
 use crate::suspension::suspension_model;
 use crate::{Axle, ResolvedVehicle};
@@ -78,7 +78,7 @@ impl ExactCompliance for ExactAxles {
         for (a, axle) in self.axles.iter_mut().enumerate() {
             let travel = [travel_m[2 * a], travel_m[2 * a + 1]];
             if axle.travel_m != Some(travel) {
-                set_travel(&mut axle.model, travel);
+                axle.model.set_support_travels(&travel);
                 axle.unloaded = unloaded(&axle.model, &axle.unloaded).map_err(|e| e.to_string())?;
                 axle.travel_m = Some(travel);
             }

@@ -121,6 +121,19 @@ impl SuspensionModel {
             .sum()
     }
 
+    /// Move the rig's vertical supports: corner `i`'s wheel centre to the travel
+    /// `travel_m[i]` (m, its rise above design along the support's direction, the
+    /// [`crate::model::Constraint::Support`] offset); corners beyond the slice keep theirs.
+    pub fn set_support_travels(&mut self, travel_m: &[f64]) {
+        for (&c, &t) in self.supports.iter().zip(travel_m) {
+            if let crate::model::Constraint::Support { offset_m, .. } =
+                &mut self.model.constraints[c]
+            {
+                *offset_m = t;
+            }
+        }
+    }
+
     /// The vertical support force on each corner's wheel (upward positive) at `eq`. Unit: N.
     #[must_use]
     pub fn support_forces(&self, eq: &Equilibrium) -> Vec<f64> {

@@ -3,7 +3,7 @@
 
 use kandc_bushing::{Direction, RubberBush};
 use kandc_compliance::coefficients::AxleModel;
-use kandc_compliance::model::{Constraint, Load};
+use kandc_compliance::model::Load;
 use kandc_compliance::solver::{Equilibrium, SolverSettings, solve_equilibrium};
 use kandc_kinematics::VehicleKc;
 use kandc_vehicle::{Chain, KcModel};
@@ -90,11 +90,7 @@ fn load_case_deflections(
     } else {
         let rate = wheel_rate_n_per_m.ok_or("the wheel rate is not known")?;
         let travel = mass.vertical_travel_m(axle_index, n, rate, s.max_jounce_mm * 1e-3);
-        for &c in &sm.supports {
-            if let Constraint::Support { offset_m, .. } = &mut sm.model.constraints[c] {
-                *offset_m = travel;
-            }
-        }
+        sm.set_support_travels(&[travel, travel]);
     }
     let eq = solve_equilibrium(&sm.model, &loads, &sm.design, &SolverSettings::default())
         .map_err(|e| format!("the {} equilibrium failed: {e}", case.name()))?;

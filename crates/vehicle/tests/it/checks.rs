@@ -24,11 +24,7 @@ fn left_toe_camber(m: &SuspensionModel, eq: &Equilibrium) -> (f64, f64) {
 
 fn with_travel(m: &SuspensionModel, travel_m: f64) -> SuspensionModel {
     let mut m = m.clone();
-    for &s in &m.supports.clone() {
-        if let Constraint::Support { offset_m, .. } = &mut m.model.constraints[s] {
-            *offset_m = travel_m;
-        }
-    }
+    m.set_support_travels(&[travel_m, travel_m]);
     m
 }
 
@@ -156,11 +152,12 @@ fn small_loads_are_linear_antisymmetric_and_match_the_coefficients() {
         let phi = 1e-5;
         let rolled = |p: f64| {
             let mut r = m.clone();
-            for (ci, &s) in m.supports.iter().enumerate() {
-                if let Constraint::Support { offset_m, .. } = &mut r.model.constraints[s] {
-                    *offset_m = -m.corners[ci].side.sign() * p * m.track_m / 2.0;
-                }
-            }
+            let travels: Vec<f64> = m
+                .corners
+                .iter()
+                .map(|c| -c.side.sign() * p * m.track_m / 2.0)
+                .collect();
+            r.set_support_travels(&travels);
             let eq = solve_equilibrium(&r.model, &[], &r.design, &settings).unwrap();
             let fz = r.support_forces(&eq);
             let (toe_l, cam_l) = left_toe_camber(&r, &eq);

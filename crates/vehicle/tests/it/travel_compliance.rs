@@ -9,7 +9,7 @@ use kandc_compliance::suspension::{Layout, SuspensionModel};
 use kandc_dynamics::ExactCompliance;
 use kandc_vehicle::Axle;
 use kandc_vehicle::dynamics_compliance::{
-    COMPLIANCE_NODES_M, axle_loads, compliance_maps, deflection, set_travel, unloaded_along,
+    COMPLIANCE_NODES_M, axle_loads, compliance_maps, deflection, unloaded_along,
 };
 use kandc_vehicle::dynamics_exact::ExactAxles;
 use kandc_vehicle::dynamics_input::dynamics_model;
@@ -158,7 +158,7 @@ fn along_the_travel_the_matrices_are_the_slopes_of_the_non_linear_equilibrium() 
         let eqs = unloaded_along(&sm, &all).expect("unloaded");
         let mut at = sm.clone();
         for (i, (&s, eq)) in all.iter().zip(&eqs).enumerate() {
-            set_travel(&mut at, [s, s]);
+            at.set_support_travels(&[s, s]);
             let fd = central_differences(&at, eq);
             let node = i < COMPLIANCE_NODES_M.len();
             for k in 0..2 {
