@@ -110,6 +110,20 @@ fn first_passing_takes_the_order_not_the_finish() {
     assert_eq!((pos, done.len()), (None, 2));
 }
 
+/// The values of a car whose runs completed: its maximum lateral acceleration (m/s^2) and
+/// its lane change.
+fn ran(lat_acc_m_per_s2: f64, passed: bool, cone_strikes: usize) -> FullVehicleValues {
+    FullVehicleValues {
+        max_lat_acc_m_per_s2: Some(Ok(lat_acc_m_per_s2)),
+        lane_change: Some(Ok(
+            kandc_study::constraints::full_vehicle::LaneChangeResult {
+                passed,
+                cone_strikes,
+            },
+        )),
+    }
+}
+
 #[test]
 fn an_original_that_cannot_be_run_leaves_no_limit_and_the_check_fails_with_its_reason() {
     let checks = FullVehicleChecks::default();
@@ -117,15 +131,7 @@ fn an_original_that_cannot_be_run_leaves_no_limit_and_the_check_fails_with_its_r
         max_lat_acc_m_per_s2: Some(Err("diverged at 3 s".to_owned())),
         lane_change: Some(Err("diverged at 3 s".to_owned())),
     };
-    let fine = FullVehicleValues {
-        max_lat_acc_m_per_s2: Some(Ok(8.0)),
-        lane_change: Some(Ok(
-            kandc_study::constraints::full_vehicle::LaneChangeResult {
-                passed: true,
-                cone_strikes: 0,
-            },
-        )),
-    };
+    let fine = ran(8.0, true, 0);
     let values = full_vehicle_constraints(&fine, &failed, &checks);
     assert_eq!(values.len(), 3);
     for c in &values {
@@ -147,15 +153,7 @@ fn an_original_that_cannot_be_run_leaves_no_limit_and_the_check_fails_with_its_r
     assert!((values[0].limit - 0.7 * 9.806_65).abs() < 1e-12);
     assert!(values[0].satisfied && (values[0].margin.unwrap() - (8.0 - 6.864_655)).abs() < 1e-9);
     // The lane change: 1 cone struck against the original's 0, and not passed when it did.
-    let one_cone = FullVehicleValues {
-        max_lat_acc_m_per_s2: Some(Ok(7.95)),
-        lane_change: Some(Ok(
-            kandc_study::constraints::full_vehicle::LaneChangeResult {
-                passed: false,
-                cone_strikes: 1,
-            },
-        )),
-    };
+    let one_cone = ran(7.95, false, 1);
     let values = full_vehicle_constraints(&one_cone, &fine, &FullVehicleChecks::default());
     // 7.95 >= 0.99 * 8 = 7.92 holds; cones 1 > 0 and not passed do not.
     assert!(values[0].satisfied && !values[1].satisfied && !values[2].satisfied);
