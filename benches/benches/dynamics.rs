@@ -1,5 +1,5 @@
 //! The full-vehicle model: a 10 s run of the reference sedan (K&C maps, PAC2002 tyres with
-//! relaxation, 2 ms RK4 steps, 10 ms control period) under a 0.5 Hz sine steer at 100 km/h;
+//! relaxation, 5 ms steps, 10 ms control period) under a 0.5 Hz sine steer at 100 km/h;
 //! the same with the exact compliance; and the set of the five standard manoeuvres (step,
 //! swept sine, constant radius, lane change, slowly increasing steer with the sine-with-dwell
 //! series) on one vehicle, with the study's settings
@@ -31,13 +31,6 @@ fn bench(c: &mut Criterion) {
     let options = SimulationOptions::default();
     c.bench_function("dynamics 10 s sine steer", |b| {
         b.iter(|| simulate(black_box(&model), &st, &mut Sine, &options).expect("runs"));
-    });
-    let coarse = SimulationOptions {
-        step_s: 0.005,
-        ..options
-    };
-    c.bench_function("dynamics 10 s sine steer, 5 ms steps", |b| {
-        b.iter(|| simulate(black_box(&model), &st, &mut Sine, &coarse).expect("runs"));
     });
     let short = SimulationOptions {
         duration_s: 0.5,

@@ -24,8 +24,9 @@
 //! # Running it
 //!
 //! [`initial_state`] finds the static equilibrium and sets the speed; [`simulate()`] runs a
-//! [`controls::Driver`] over a fixed-step RK4 integration with the controls held over each
-//! control period (the choice is argued in [`simulate`](mod@simulate)); [`energy`] gives the
+//! [`controls::Driver`] over a fixed-step integration (classical Runge–Kutta, the steering
+//! column's linear part exactly by exponential time differencing) with the controls held over
+//! each control period (the choice is argued in [`simulate`](mod@simulate)); [`energy`] gives the
 //! mechanical energy; [`steady_state`] finds the steering-wheel angle of a steady turn.
 //!
 //! Plain data in, no IO: `kandc-vehicle` builds a [`VehicleModel`] from the vehicle file.
@@ -122,6 +123,8 @@
 //! - Pacejka, *Tire and Vehicle Dynamics*, 3rd ed., 2012 (slips §4.3.2; relaxation ch. 7).
 //! - Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., 1993
 //!   (the Runge–Kutta method).
+//! - Cox & Matthews, *Exponential time differencing for stiff systems*, J. Comput. Phys. 176,
+//!   2002 (ETDRK4, the steering column's integration).
 //! - Blundell & Harty, *The Multibody Systems Approach to Vehicle Dynamics*, 2nd ed., 2014
 //!   (suspension as K&C, travel stops).
 
@@ -129,6 +132,7 @@ pub mod controls;
 pub mod driver;
 pub mod equations;
 mod error;
+mod integrator;
 pub mod manoeuvre;
 pub mod maps;
 pub mod metrics;

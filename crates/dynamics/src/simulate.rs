@@ -3,48 +3,41 @@
 //!
 //! # Integrator
 //!
-//! The classical fourth-order Runge–Kutta method (Hairer, Nørsett & Wanner, *Solving
-//! Ordinary Differential Equations I*, 2nd ed., 1993, §II.1, Table 1.2) with a fixed step,
-//! the controls held over each control period (a whole number of steps). Fixed, because the
-//! driver samples at a fixed rate and holds its controls, so an adaptive method would have
-//! to restart at every sample (its step-size control then buys nothing), and because a
-//! fixed step makes every run deterministic to the bit with no events to locate. The
-//! stiffest modes (the steering column at about 60 Hz with the vehicle crate's defaults, wheel
-//! hop at 7–12 Hz, the tyres' relaxation at `|Vx|/σ` ≈ 60–100 1/s at 100 km/h) are inside the
-//! method's stability region at the default 2 ms step (`|λ h|` ≤ 0.8 against 2.8).
+//! A fixed step, the controls held over each control period (a whole number of steps): the
+//! classical fourth-order Runge–Kutta method for every state but the pinion's, whose
+//! column is integrated exactly by exponential time differencing (the `integrator` module's
+//! doc has the method and its sources). The modes the step must resolve are then the wheel hop
+//! (7–12 Hz), the tyres' relaxation (`|Vx|/σ` ≈ 60–100 1/s at 100 km/h) and, with
+//! relaxation, the spin with the relaxed slip ratio (`ω² = Kxκ R² / (Iw σκ)`, about 120 rad/s
+//! at the sedan's front static load: `Kxκ` ≈ 80 kN, `σκ` ≈ 0.62 m, `R` ≈ 0.33 m, `Iw` =
+//! 0.95 kg m²): `|λ h|` ≤ 0.9 at the default 5 ms against the method's 2.8. The column
+//! (about 60 Hz, damping ratio 0.25, with the vehicle crate's defaults) would be `|λ h|` =
+//! 1.9 at 5 ms, and with the column in the Runge–Kutta stages its accuracy, not its
+//! stability, had held the step at 2 ms.
 //!
 //! The step, measured on the reference sedan of the vehicle crate's fixtures against runs at
-//! 0.25 ms: over the five standard manoeuvres with the study's settings (step steer,
-//! swept-sine f1…f6, constant radius, lane change, slowly increasing steer and the
-//! sine-with-dwell series) and ISO 7401 steps at 30 and 180 km/h (the lowest speed the
-//! manoeuvres start from, and the highest relaxation rate), the largest relative deviation of
-//! a reported metric is 5e-5 at 1 ms, 6e-4 at 2 ms (the lateral-acceleration response time at
-//! 30 km/h; f6 2.2e-4, the yaw-rate response time 1.3e-4), 1.2e-3 at 2.5 ms and 5.5e-3 at
-//! 5 ms (the yaw-rate response time at 180 km/h; f5 and f6 2–3e-3), falling by about 16 per
-//! halving of the step as the method's order says. Every run is stable at every one of these
-//! steps (4 ms is not a divisor of the 10 ms control period). 2 ms is the largest of them that
-//! keeps every metric within 0.1 % of the fine runs, hence the default.
+//! 0.25 ms, over the five standard manoeuvres with the study's settings (step steer, swept-sine
+//! f1…f6, constant radius, lane change, slowly increasing steer and the 46 runs of the
+//! sine-with-dwell series; every reported number, the sine-with-dwell ratios and the paths in
+//! absolute terms, the rest relative): the largest deviation is 3.5e-5 at 2 ms, 1.9e-5 at
+//! 2.5 ms, 7.2e-5 at 5 ms (a sine-with-dwell ratio at 1.75 s; f5 5.9e-5, the step's yaw-rate
+//! response time 4.7e-5) and 1.6e-3 at 10 ms (f5 and the yaw-rate response time). With the
+//! column in the Runge–Kutta stages it was 6e-4 at 2 ms and 5.5e-3 at 5 ms. 5 ms, the largest
+//! divisor of the 10 ms control period that keeps every metric within 0.1 % of the fine runs
+//! (by a factor of 14), is the default; the ISO 7401 steps at 30 and 180 km/h (the lowest
+//! speed a manoeuvre starts from and the highest relaxation rate) are checked in the crate's
+//! tests.
 //!
-//! What limits the step is the accuracy of the fastest mode, the steering column (60 Hz,
-//! damping ratio 0.25 with the vehicle crate's defaults: `|λ h|` = 0.76 at 2 ms, 1.9 at
-//! 5 ms), not its stability and not the wheel spin. With relaxation the spin and the relaxed
-//! slip ratio form a mode of `ω² = Kxκ R² / (Iw σκ)`, about 120 rad/s (19 Hz) at the sedan's
-//! front static load (`Kxκ` ≈ 80 kN, `σκ` ≈ 0.62 m, `R` ≈ 0.33 m, `Iw` = 0.95 kg m²),
-//! `|λ h|` = 0.24 at 2 ms; without relaxation the spin's time constant `Iw V / (Kxκ R²)` is
-//! 3.0 ms at 100 km/h and 0.9 ms at 30 km/h (`|λ h|` = 2.2 at 2 ms, inside the method's 2.8).
-//! Measured on ISO 7401 steps of 20° (4 s against 0.25 ms runs) at 30, 100 and 180 km/h: at
-//! 2 ms the lateral acceleration deviates by 3.5–4.7e-4 of its peak and the yaw rate by
-//! 1–4e-5 (2.6–3.2e-2 and 4–7e-4 at 5 ms); with the column's inertia ten times larger
-//! (19 Hz) by 4e-5 and 4–9e-6 (1.5e-3 and 1.5–3.5e-4 at 5 ms); with the wheels' spin
-//! inertia ten times larger as with the default. A longer step at the same accuracy would
-//! need the column integrated apart from the rest, and even a 19 Hz column leaves four times
-//! today's deviation at 5 ms, so the step stays.
+//! Without relaxation the spin's time constant `Iw V / (Kxκ R²)` is 3.0 ms at 100 km/h and
+//! 0.9 ms at 30 km/h: `|λ h|` = 5.5 at 5 ms, outside the method's stability region, so runs
+//! with `relaxation: false` at low speed need a step of 2 ms or less.
 
 use nalgebra::Vector3;
 
 use crate::controls::{Controls, Driver, Observation, Sample, WheelSample};
 use crate::equations::{Evaluated, ExactCompliance, Settings, TyreForces, derivative};
 use crate::error::DynamicsError;
+use crate::integrator::ColumnStep;
 use crate::model::VehicleModel;
 use crate::state::{N_STATE, State, ix};
 
@@ -68,7 +61,7 @@ impl Default for SimulationOptions {
     fn default() -> Self {
         Self {
             duration_s: 10.0,
-            step_s: 0.002,
+            step_s: 0.005,
             control_period_s: 0.01,
             tyres: TyreForces::Full,
             relaxation: true,
@@ -310,6 +303,13 @@ pub fn simulate_with(
     } = hooks;
     let mut settings = Settings::new(model, options.tyres, options.relaxation, exact);
     let h = options.step_s;
+    let st = &model.steering;
+    let column = ColumnStep::new(
+        st.column_stiffness_n_m_per_rad,
+        st.column_damping_n_m_s_per_rad,
+        st.inertia_kg_m2,
+        h,
+    );
     // Reason: positive and bounded (checked by substeps).
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n_periods = (options.duration_s / options.control_period_s).round() as usize;
@@ -351,32 +351,17 @@ pub fn simulate_with(
         previous_sw = controls.steering_wheel_rad;
         for j in 0..sub {
             let ts = t + j as f64 * h;
-            let d = |s: &State, tt: f64, st: &mut Settings<'_>| {
-                derivative(model, s, &controls, sw_rate, tt, st).map(|e| e.dx)
-            };
-            let k1 = d(&state, ts, &mut settings)?;
-            let k2 = d(
-                &State {
-                    x: state.x + k1 * (h / 2.0),
-                },
-                ts + h / 2.0,
-                &mut settings,
-            )?;
-            let k3 = d(
-                &State {
-                    x: state.x + k2 * (h / 2.0),
-                },
-                ts + h / 2.0,
-                &mut settings,
-            )?;
-            let k4 = d(
-                &State {
-                    x: state.x + k3 * h,
-                },
-                ts + h,
-                &mut settings,
-            )?;
-            state.x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+            state.x = column.step(&state.x, ts, |x, tt| {
+                derivative(
+                    model,
+                    &State { x: *x },
+                    &controls,
+                    sw_rate,
+                    tt,
+                    &mut settings,
+                )
+                .map(|e| e.dx)
+            })?;
             check(&state, ts + h)?;
         }
         if let Some(p) = progress.as_deref_mut() {
