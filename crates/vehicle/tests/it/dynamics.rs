@@ -98,7 +98,7 @@ impl Driver for Hold {
 /// would turn into a first-order force), and the camber thrust and compliance paths agree in
 /// sign and size (switching them off in both models moves the difference by 0.1 % and 0.9 %).
 /// The step that follows the tenfold faster spin modes of [`sedan_with_linear_assumptions`]
-/// (at the default 2 ms the results move by less than 0.02 % with the full spin inertia).
+/// (at a 2 ms step the results move by less than 0.02 % with the full spin inertia).
 const FINE_STEP_S: f64 = 0.0002;
 
 fn sedan_with_linear_assumptions() -> (
