@@ -54,6 +54,7 @@ use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 use crate::controls::Controls;
 use crate::error::DynamicsError;
+use crate::maps::{TravelMapSet, sin_cos, sin_cos_added};
 use crate::model::{AligningMoment, Corner, Side, VehicleModel};
 use crate::state::{N_STATE, State, ix};
 
@@ -145,6 +146,13 @@ struct Constants {
     rigid_radius_m: [f64; 4],
     /// The spring's length at zero travel, m.
     spring_length_m: [f64; 4],
+    /// Each corner's travel maps as two sets (the wheel centre's, whose curvature the
+    /// equations read, and the others) where they share a range (see [`corner_maps`]).
+    maps: [Option<CornerMapSets>; 4],
+    /// The sprung mass's inertia tensor, kg m^2.
+    inertia: Matrix3<f64>,
+    /// The total mass, kg.
+    total_mass_kg: f64,
 }
 
 impl Constants {
@@ -155,8 +163,45 @@ impl Constants {
                 c[i].kinematics.contact_from_centre_m[2].eval(0.0).0.abs()
             }),
             spring_length_m: std::array::from_fn(|i| c[i].spring.length_m.eval(0.0).0),
+            maps: std::array::from_fn(|i| {
+                let [wx, wy, wz, rest @ ..] = corner_maps(&c[i]);
+                Some(CornerMapSets {
+                    wheel_centre: TravelMapSet::new([wx, wy, wz])?,
+                    rest: TravelMapSet::new(rest)?,
+                })
+            }),
+            inertia: Matrix3::from_fn(|r, k| model.sprung_inertia_kg_m2[r][k]),
+            total_mass_kg: model.total_mass_kg(),
         }
     }
+}
+
+/// Number of travel maps of a corner that [`geometry`] reads.
+const CORNER_MAPS: usize = 10;
+
+/// A corner's travel maps as sets: the wheel centre's three and the other seven of
+/// [`corner_maps`].
+struct CornerMapSets {
+    wheel_centre: TravelMapSet<3>,
+    rest: TravelMapSet<7>,
+}
+
+/// A corner's travel maps in the order [`geometry`] reads them: wheel centre `x, y, z`,
+/// contact point from the wheel centre `x, y, z`, toe, camber, spring length, damper length.
+fn corner_maps(c: &Corner) -> [&crate::maps::TravelMap; CORNER_MAPS] {
+    let k = &c.kinematics;
+    [
+        &k.wheel_centre_m[0],
+        &k.wheel_centre_m[1],
+        &k.wheel_centre_m[2],
+        &k.contact_from_centre_m[0],
+        &k.contact_from_centre_m[1],
+        &k.contact_from_centre_m[2],
+        &k.toe_rad,
+        &k.camber_rad,
+        &c.spring.length_m,
+        &c.damper.length_m,
+    ]
 }
 
 fn skew(r: &Vector3<f64>) -> Matrix3<f64> {
@@ -174,22 +219,31 @@ struct Geometry {
     dsteer_ds: f64,
     lean_kin: f64,
     dlean_ds: f64,
+    /// The spring's length (m) and its slope.
+    spring: (f64, f64),
+    /// The damper length's slope.
+    damper_slope: f64,
 }
 
-fn geometry(c: &Corner, s: f64) -> Geometry {
-    let k = &c.kinematics;
-    let e = |m: &crate::maps::TravelMap| m.eval(s);
-    let [wx, wy, wz] = k
-        .wheel_centre_m
-        .each_ref()
-        .map(|m| m.eval_with_second_derivative(s));
-    let (dx, dy, dz) = (
-        e(&k.contact_from_centre_m[0]),
-        e(&k.contact_from_centre_m[1]),
-        e(&k.contact_from_centre_m[2]),
+/// The corner's geometry at travel `s`, from the set of its maps where they share a range
+/// (bit for bit the maps' own values), else map by map.
+fn geometry(c: &Corner, s: f64, sets: Option<&CornerMapSets>) -> Geometry {
+    let ([wx, wy, wz], rest) = sets.map_or_else(
+        || {
+            let maps = corner_maps(c);
+            (
+                std::array::from_fn(|m| maps[m].eval_with_second_derivative(s)),
+                std::array::from_fn(|m| maps[3 + m].eval(s)),
+            )
+        },
+        |sets| {
+            (
+                sets.wheel_centre.eval_with_second_derivative(s),
+                sets.rest.eval(s),
+            )
+        },
     );
-    let (toe, dtoe) = e(&k.toe_rad);
-    let (camber, dcamber) = e(&k.camber_rad);
+    let [dx, dy, dz, (toe, dtoe), (camber, dcamber), spring, damper] = rest;
     // Steer positive left: −toe on the left wheel, +toe on the right; lean towards +y:
     // +camber on the left, −camber on the right.
     let sign = match c.side {
@@ -206,14 +260,14 @@ fn geometry(c: &Corner, s: f64) -> Geometry {
         dsteer_ds: -sign * dtoe,
         lean_kin: sign * camber,
         dlean_ds: sign * dcamber,
+        spring,
+        damper_slope: damper.1,
     }
 }
 
-/// Spin axis in the body frame for road-wheel steer `delta` (about +z) and lean `gamma`
-/// (top towards +y): `Rz(δ) Rx(−γ) ŷ`.
-fn spin_axis(delta: f64, gamma: f64) -> Vector3<f64> {
-    let (sd, cd) = delta.sin_cos();
-    let (sg, cg) = gamma.sin_cos();
+/// Spin axis in the body frame for road-wheel steer `δ` (about +z) and lean `γ` (top
+/// towards +y), from their sines and cosines: `Rz(δ) Rx(−γ) ŷ`.
+fn spin_axis((sd, cd): (f64, f64), (sg, cg): (f64, f64)) -> Vector3<f64> {
     Vector3::new(-sd * cg, cd * cg, -sg)
 }
 
@@ -263,8 +317,15 @@ struct WheelAxes {
 }
 
 impl WheelAxes {
-    fn new(rot: &Rotation3<f64>, pp: &Pass) -> Self {
-        let axis = spin_axis(pp.delta, pp.lean);
+    /// The axes of a wheel whose steer and lean have the sines and cosines `steer` and
+    /// `lean`, its contact point moving at `v_p_earth` (m/s, earth frame).
+    fn new(
+        rot: &Rotation3<f64>,
+        v_p_earth: &Vector3<f64>,
+        steer: (f64, f64),
+        lean: (f64, f64),
+    ) -> Self {
+        let axis = spin_axis(steer, lean);
         let a_e = rot * axis;
         let h = Vector3::new(a_e.y, -a_e.x, 0.0).normalize();
         let l = Vector3::new(-h.y, h.x, 0.0);
@@ -272,10 +333,21 @@ impl WheelAxes {
             axis,
             h,
             l,
-            vcx: pp.v_p_earth.dot(&h),
-            vcy: pp.v_p_earth.dot(&l),
+            vcx: v_p_earth.dot(&h),
+            vcy: v_p_earth.dot(&l),
             gamma_t: a_e.z.clamp(-1.0, 1.0).asin(),
         }
+    }
+
+    /// Body-frame `x, y` of the road-plane force `Fx h + Fy l` (N) under the body-to-earth
+    /// rotation `rot` (the road plane's normal has no share in them).
+    fn body_xy(&self, rot: &Rotation3<f64>, fx: f64, fy: f64) -> (f64, f64) {
+        let e = self.h * fx + self.l * fy;
+        let m = rot.matrix();
+        (
+            m[(0, 0)] * e.x + m[(1, 0)] * e.y,
+            m[(0, 1)] * e.x + m[(1, 1)] * e.y,
+        )
     }
 
     /// `|Vcx|` floored, the slips' denominator, m/s.
@@ -316,6 +388,9 @@ struct Pass {
     forces: (f64, f64, f64),
     delta: f64,
     lean: f64,
+    /// `(sin, cos)` of `delta` and of `lean`.
+    steer_sin_cos: (f64, f64),
+    lean_sin_cos: (f64, f64),
     /// Relaxation lengths `(σκ, σα)`, m.
     sigma: (f64, f64),
     /// Whether `(κ, α)` lag (are states).
@@ -346,7 +421,13 @@ fn solve_mass(
         .zip(diagonal)
         .zip(f.fixed_rows::<4>(6).iter())
     {
-        schur -= b * (b.transpose() / d);
+        // The lower triangle only: the Cholesky factorisation reads no other.
+        for c in 0..6 {
+            let bc = b[c] / d;
+            for r in c..6 {
+                schur[(r, c)] -= b[r] * bc;
+            }
+        }
         rhs -= b * (fi / d);
     }
     let a_b = schur.cholesky()?.solve(&rhs);
@@ -385,7 +466,8 @@ pub(crate) fn derivative(
     // Written out, not `array::from_fn`: each corner's geometry is then built in its place
     // in the array (through `from_fn` every one was copied three times, 4 % of the
     // instructions of an evaluation).
-    let at = |i: usize| geometry(&model.corners[i], state.travel_m(i));
+    let sets = &settings.constants.maps;
+    let at = |i: usize| geometry(&model.corners[i], state.travel_m(i), sets[i].as_ref());
     let geo: [Geometry; 4] = [at(0), at(1), at(2), at(3)];
     // A wheel whose contact point moves backwards relative to its heading (a slip angle
     // beyond ±π/2) belongs to a car that has spun: the run has left the model's range.
@@ -432,10 +514,14 @@ pub(crate) fn derivative(
             re,
             delta,
             lean: g.lean_kin,
+            steer_sin_cos: sin_cos(delta),
+            lean_sin_cos: sin_cos(g.lean_kin),
             ..Pass::default()
         };
     }
-    let wheel_axes = |pp: &Pass| WheelAxes::new(&rot, pp);
+    // The undeflected wheel's axes.
+    let wheel_axes =
+        |pp: &Pass| WheelAxes::new(&rot, &pp.v_p_earth, pp.steer_sin_cos, pp.lean_sin_cos);
     let full = settings.tyres == TyreForces::Full;
     let mut loads = [[0.0; 3]; 4];
     if full {
@@ -472,8 +558,8 @@ pub(crate) fn derivative(
             let f =
                 tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, ax.vcx).map_err(tyre_err)?;
             pp.forces = f;
-            let fb = rt * (ax.h * f.0 + ax.l * f.1);
-            loads[i] = [fb.x, fb.y, f.2];
+            let (fbx, fby) = ax.body_xy(&rot, f.0, f.1);
+            loads[i] = [fbx, fby, f.2];
         }
     }
     // Compliance deflections, with each corner's compliance matrix at its travel looked up
@@ -552,14 +638,18 @@ pub(crate) fn derivative(
             change = 0.0_f64;
             for (i, c) in model.corners.iter().enumerate() {
                 let pp = &pass[i];
-                let mut deflected = *pp;
-                deflected.delta += deflections[i][0];
-                deflected.lean += deflections[i][1];
-                let ax = wheel_axes(&deflected);
+                // The deflected wheel's steer and lean: the undeflected ones' sines and
+                // cosines turned by the deflections.
+                let ax = WheelAxes::new(
+                    &rot,
+                    &pp.v_p_earth,
+                    sin_cos_added(pp.steer_sin_cos, deflections[i][0]),
+                    sin_cos_added(pp.lean_sin_cos, deflections[i][1]),
+                );
                 let kappa = if pp.lag.0 {
                     x[ix::KAPPA + i]
                 } else {
-                    ax.kappa(&deflected, state.spin_rad_per_s(i))
+                    ax.kappa(pp, state.spin_rad_per_s(i))
                 };
                 let alpha = if pp.lag.1 {
                     x[ix::ALPHA + i]
@@ -572,8 +662,8 @@ pub(crate) fn derivative(
                     tyre_forces(&c.wheel, pp.fz, kappa, alpha, ax.gamma_t, ax.vcx)
                         .map_err(tyre_err)?
                 };
-                let fb = rt * (ax.h * f.0 + ax.l * f.1);
-                let g = [fb.x, fb.y, f.2];
+                let (fbx, fby) = ax.body_xy(&rot, f.0, f.1);
+                let g = [fbx, fby, f.2];
                 last[i] = Some(Deflected {
                     axes: ax,
                     kappa,
@@ -640,8 +730,8 @@ pub(crate) fn derivative(
     let mut f = SVector::<f64, 10>::zeros();
     let mut dx = SVector::<f64, N_STATE>::zeros();
     let mut outs = [CornerOut::default(); 4];
-    let m_total = model.total_mass_kg();
-    let inertia = Matrix3::from_fn(|r, c| model.sprung_inertia_kg_m2[r][c]);
+    let m_total = settings.constants.total_mass_kg;
+    let inertia = settings.constants.inertia;
     body.fixed_view_mut::<3, 3>(0, 0)
         .copy_from(&(Matrix3::identity() * m_total));
     body.fixed_view_mut::<3, 3>(3, 3).copy_from(&inertia);
@@ -670,6 +760,8 @@ pub(crate) fn derivative(
                 pp.alpha = d.alpha;
                 (d.axes, d.forces)
             }
+            // (The deflections are zero here: the angles' sines and cosines are those of
+            // pass 1.)
             None => (wheel_axes(pp), pp.forces),
         };
         // The kinematic slips the relaxed ones follow.
@@ -706,11 +798,11 @@ pub(crate) fn derivative(
         let h_w = axis * (c.wheel.spin_inertia_kg_m2 * spin);
         // Suspension forces on the travel coordinate.
         let mut q = 0.0;
-        let (len, dlen) = c.spring.length_m.eval(s);
+        let (len, dlen) = g.spring;
         let len0 = settings.constants.spring_length_m[i];
         q += (c.spring.preload_n + c.spring.rate_n_per_m * (len0 - len)) * dlen;
         q -= c.parallel_rate_n_per_m * s;
-        let (_, dl_d) = c.damper.length_m.eval(s);
+        let dl_d = g.damper_slope;
         q -= c.damper.curve.force(dl_d * sd) * dl_d;
         q += c.bump_stop.force_and_energy(s).0 + c.rebound_stop.force_and_energy(s).0;
         q += f_b.dot(&jp) + m_b.dot(&omega_s) + td * axis.dot(&omega_s);
@@ -731,8 +823,21 @@ pub(crate) fn derivative(
         block += mvw;
         let mut block = body.fixed_view_mut::<3, 3>(3, 0);
         block -= mvw;
+        // `[r]×² = r rᵀ − |r|² I`, entry for entry as the product `[r]× [r]×` sums it.
+        let (rx, ry, rz) = (g.r.x, g.r.y, g.r.z);
+        let sr2 = Matrix3::new(
+            -(rz * rz + ry * ry),
+            ry * rx,
+            rz * rx,
+            rx * ry,
+            -(rz * rz + rx * rx),
+            rz * ry,
+            rx * rz,
+            ry * rz,
+            -(ry * ry + rx * rx),
+        );
         let mut block = body.fixed_view_mut::<3, 3>(3, 3);
-        block -= sr * sr * mu;
+        block -= sr2 * mu;
         let rj = g.r.cross(&g.jw) * mu;
         for k in 0..3 {
             coupling[i][k] = mu * g.jw[k];

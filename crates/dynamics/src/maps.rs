@@ -123,6 +123,100 @@ impl TravelMap {
     }
 }
 
+/// Most coefficients of a map in a [`TravelMapSet`] (polynomials of degree 5 and below).
+const SET_ROWS: usize = 6;
+
+/// `N` travel maps over one range (the same `scale_m`, `min_m`, `max_m`: maps fitted to one
+/// sweep) evaluated together at one travel: the scaled travel once, and the Horner
+/// recurrences of all maps side by side over coefficient rows padded with zeros at the high
+/// end (a leading zero leaves Horner's recurrence exactly as it was), so that the values are
+/// bit for bit those of [`TravelMap::eval`] and [`TravelMap::eval_with_second_derivative`]
+/// on each map, in fixed-size loops the compiler unrolls and vectorises.
+#[derive(Debug, Clone)]
+pub(crate) struct TravelMapSet<const N: usize> {
+    /// Coefficient rows, highest order first: `rows[j][m]` of map `m`.
+    rows: [[f64; N]; SET_ROWS],
+    scale_m: f64,
+    min_m: f64,
+    max_m: f64,
+}
+
+impl<const N: usize> TravelMapSet<N> {
+    /// The set of `maps`, or `None` where they do not share one range or one has more than
+    /// [`SET_ROWS`] coefficients.
+    pub(crate) fn new(maps: [&TravelMap; N]) -> Option<Self> {
+        let first = maps.first()?;
+        let fits = |m: &&TravelMap| {
+            m.scale_m.to_bits() == first.scale_m.to_bits()
+                && m.min_m.to_bits() == first.min_m.to_bits()
+                && m.max_m.to_bits() == first.max_m.to_bits()
+                && m.coefficients.len() <= SET_ROWS
+        };
+        if !maps.iter().all(fits) {
+            return None;
+        }
+        Some(Self {
+            rows: std::array::from_fn(|j| {
+                std::array::from_fn(|m| {
+                    maps[m]
+                        .coefficients
+                        .get(SET_ROWS - 1 - j)
+                        .copied()
+                        .unwrap_or(0.0)
+                })
+            }),
+            scale_m: first.scale_m,
+            min_m: first.min_m,
+            max_m: first.max_m,
+        })
+    }
+
+    /// `[(y(s), dy/ds(s))]` of each map at travel `s` (m).
+    pub(crate) fn eval(&self, s: f64) -> [(f64, f64); N] {
+        let end = s.clamp(self.min_m, self.max_m);
+        let xi = end / self.scale_m;
+        let mut y = [0.0; N];
+        let mut dy = [0.0; N];
+        for row in &self.rows {
+            for m in 0..N {
+                dy[m] = dy[m] * xi + y[m];
+                y[m] = y[m] * xi + row[m];
+            }
+        }
+        std::array::from_fn(|m| {
+            let slope = dy[m] / self.scale_m;
+            (y[m] + slope * (s - end), slope)
+        })
+    }
+
+    /// `[(y(s), dy/ds(s), d²y/ds²(s))]` of each map at travel `s` (m).
+    pub(crate) fn eval_with_second_derivative(&self, s: f64) -> [(f64, f64, f64); N] {
+        let end = s.clamp(self.min_m, self.max_m);
+        let xi = end / self.scale_m;
+        let mut y = [0.0; N];
+        let mut dy = [0.0; N];
+        let mut d2 = [0.0; N];
+        for row in &self.rows {
+            for m in 0..N {
+                d2[m] = d2[m] * xi + 2.0 * dy[m];
+                dy[m] = dy[m] * xi + y[m];
+                y[m] = y[m] * xi + row[m];
+            }
+        }
+        let outside = s < self.min_m || s > self.max_m;
+        let curvature_scale = self.scale_m * self.scale_m;
+        std::array::from_fn(|m| {
+            let slope = dy[m] / self.scale_m;
+            let curvature = if outside {
+                0.0
+            } else {
+                d2[m] / curvature_scale
+            };
+            (y[m] + slope * (s - end), slope, curvature)
+        })
+    }
+}
+
 /// The damper's force along its axis vs its rate of extension.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum DamperCurve {
@@ -327,4 +421,42 @@ pub(crate) fn positive(name: &str, value: f64) -> Result<(), DynamicsError> {
             reason: "must be finite and positive",
         })
     }
+}
+
+/// Largest magnitude of an angle (rad) whose sine and cosine [`sin_cos`] takes from their
+/// Taylor series.
+const SERIES_ANGLE_RAD: f64 = 0.1;
+
+/// `(sin x, cos x)` of an angle `x` (rad). Below [`SERIES_ANGLE_RAD`] in magnitude from the
+/// Taylor series (Abramowitz & Stegun, *Handbook of Mathematical Functions*, 1964, 4.3.65 and
+/// 4.3.66) to the terms in `x⁹` and `x¹⁰`, whose remainders (below `x¹¹/11!` and `x¹²/12!`:
+/// 3e-19 and 2e-21 at 0.1 rad) lie far under a unit in the last place, so that the result
+/// is the library's to rounding; above it the library's `sin_cos`. The wheels' steer and
+/// lean and the body's roll and pitch are such small angles: the series costs a fifth of the
+/// library's call.
+#[must_use]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() > SERIES_ANGLE_RAD {
+        return x.sin_cos();
+    }
+    let x2 = x * x;
+    let sin = x + x
+        * x2
+        * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362_880.0))));
+    let cos = 1.0
+        + x2 * (-0.5
+            + x2 * (1.0 / 24.0
+                + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3_628_800.0)))));
+    (sin, cos)
+}
+
+/// `(sin(a + d), cos(a + d))` from `(sin a, cos a)` and a small increment `d` (rad) by the
+/// angle-addition formulas (Abramowitz & Stegun 1964, 4.3.16 and 4.3.17) with
+/// [`sin_cos`] of the increment: a compliance deflection (mrad) of a steered wheel costs no
+/// library call whatever its steer.
+#[must_use]
+pub(crate) fn sin_cos_added(a: (f64, f64), d: f64) -> (f64, f64) {
+    let (sa, ca) = a;
+    let (sd, cd) = sin_cos(d);
+    (sa * cd + ca * sd, ca * cd - sa * sd)
 }
