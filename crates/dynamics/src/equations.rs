@@ -54,7 +54,7 @@ use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 use crate::controls::Controls;
 use crate::error::DynamicsError;
-use crate::maps::{TravelMapSet, sin_cos, sin_cos_added};
+use crate::maps::{TravelMapSet, asin, atan, sin_cos, sin_cos_added};
 use crate::model::{AligningMoment, Corner, Side, VehicleModel};
 use crate::state::{N_STATE, State, ix};
 
@@ -304,27 +304,31 @@ fn tyre_forces(
 }
 
 /// A wheel's axes at its present steer and lean: the spin axis (body frame), the road-plane
-/// heading `h` and lateral `l` directions (earth frame), the contact point's forward speed
-/// `Vcx` along `h` and its lateral speed `Vcy` along `l`, and the TYDEX inclination.
+/// heading `h` and lateral `l` directions (earth frame) and the TYDEX inclination.
 #[derive(Clone, Copy)]
 struct WheelAxes {
     axis: Vector3<f64>,
     h: Vector3<f64>,
     l: Vector3<f64>,
+    gamma_t: f64,
+}
+
+/// The contact point's forward speed `Vcx` along a wheel's heading `h` and its lateral speed
+/// `Vcy` along `l`, m/s.
+#[derive(Clone, Copy)]
+struct ContactSpeeds {
     vcx: f64,
     vcy: f64,
-    gamma_t: f64,
 }
 
 impl WheelAxes {
     /// The axes of a wheel whose steer and lean have the sines and cosines `steer` and
-    /// `lean`, its contact point moving at `v_p_earth` (m/s, earth frame).
-    fn new(
-        rot: &Rotation3<f64>,
-        v_p_earth: &Vector3<f64>,
-        steer: (f64, f64),
-        lean: (f64, f64),
-    ) -> Self {
+    /// `lean`.
+    // Reason: called in the fixed point's inner loop, where out of line its axes go through
+    // memory.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
+    fn new(rot: &Rotation3<f64>, steer: (f64, f64), lean: (f64, f64)) -> Self {
         let axis = spin_axis(steer, lean);
         let a_e = rot * axis;
         let h = Vector3::new(a_e.y, -a_e.x, 0.0).normalize();
@@ -333,9 +337,7 @@ impl WheelAxes {
             axis,
             h,
             l,
-            vcx: v_p_earth.dot(&h),
-            vcy: v_p_earth.dot(&l),
-            gamma_t: a_e.z.clamp(-1.0, 1.0).asin(),
+            gamma_t: asin(a_e.z.clamp(-1.0, 1.0)),
         }
     }
 
@@ -350,6 +352,17 @@ impl WheelAxes {
         )
     }
 
+    /// The speeds along these axes of a contact point moving at `v_p_earth` (m/s, earth
+    /// frame).
+    fn speeds(&self, v_p_earth: &Vector3<f64>) -> ContactSpeeds {
+        ContactSpeeds {
+            vcx: v_p_earth.dot(&self.h),
+            vcy: v_p_earth.dot(&self.l),
+        }
+    }
+}
+
+impl ContactSpeeds {
     /// `|Vcx|` floored, the slips' denominator, m/s.
     fn slip_speed(&self) -> f64 {
         self.vcx.abs().max(SLIP_SPEED_FLOOR_M_PER_S)
@@ -357,7 +370,7 @@ impl WheelAxes {
 
     /// The kinematic slip angle `atan(Vcy / |Vcx|)`, rad.
     fn alpha(&self) -> f64 {
-        (self.vcy / self.slip_speed()).atan()
+        atan(self.vcy / self.slip_speed())
     }
 
     /// The kinematic slip ratio `(ωw re − Vcx) / |Vcx|` at spin rate `spin` (rad/s).
@@ -497,11 +510,13 @@ pub(crate) fn derivative(
         let p = g.r + g.d;
         let jp = g.jw + g.dd;
         let v_p = v + w.cross(&p) + jp * sd;
-        let p_z = z_cg + (rot * p).z;
+        // The third row of `R p` (and of `R r` below) only.
+        let r3 = rot.matrix().row(2);
+        let p_z = z_cg + (r3[0] * p.x + r3[1] * p.y + r3[2] * p.z);
         let r_rigid = settings.constants.rigid_radius_m[i];
         let pen = (c.wheel.free_radius_m - r_rigid) - p_z;
         let fz = c.wheel.vertical_stiffness_n_per_m * pen.max(0.0);
-        let re = (z_cg + (rot * g.r).z).max(1e-3);
+        let re = (z_cg + (r3[0] * g.r.x + r3[1] * g.r.y + r3[2] * g.r.z)).max(1e-3);
         let delta = g.steer_kin
             + match c.steered {
                 Some(Side::Left) => rack_steer[0],
@@ -520,8 +535,7 @@ pub(crate) fn derivative(
         };
     }
     // The undeflected wheel's axes.
-    let wheel_axes =
-        |pp: &Pass| WheelAxes::new(&rot, &pp.v_p_earth, pp.steer_sin_cos, pp.lean_sin_cos);
+    let wheel_axes = |pp: &Pass| WheelAxes::new(&rot, pp.steer_sin_cos, pp.lean_sin_cos);
     let full = settings.tyres == TyreForces::Full;
     let mut loads = [[0.0; 3]; 4];
     if full {
@@ -542,21 +556,22 @@ pub(crate) fn derivative(
             );
             // The kinematic slips only where they act at once (no relaxation).
             let spin = state.spin_rad_per_s(i);
+            let vc = ax.speeds(&pp.v_p_earth);
             let kappa = if pp.lag.0 {
                 x[ix::KAPPA + i]
             } else {
-                ax.kappa(pp, spin)
+                vc.kappa(pp, spin)
             };
             let alpha = if pp.lag.1 {
                 x[ix::ALPHA + i]
             } else {
-                ax.alpha()
+                vc.alpha()
             };
             pp.kappa = kappa;
             pp.alpha = alpha;
             pp.gamma_t = gamma_t;
             let f =
-                tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, ax.vcx).map_err(tyre_err)?;
+                tyre_forces(&c.wheel, pp.fz, kappa, alpha, gamma_t, vc.vcx).map_err(tyre_err)?;
             pp.forces = f;
             let (fbx, fby) = ax.body_xy(&rot, f.0, f.1);
             loads[i] = [fbx, fby, f.2];
@@ -642,25 +657,28 @@ pub(crate) fn derivative(
                 // cosines turned by the deflections.
                 let ax = WheelAxes::new(
                     &rot,
-                    &pp.v_p_earth,
                     sin_cos_added(pp.steer_sin_cos, deflections[i][0]),
                     sin_cos_added(pp.lean_sin_cos, deflections[i][1]),
                 );
-                let kappa = if pp.lag.0 {
-                    x[ix::KAPPA + i]
+                // Relaxed slips need no contact speeds here (pass 2 takes them once).
+                let (kappa, alpha, f) = if pp.lag.0 && pp.lag.1 {
+                    let (kappa, alpha) = (x[ix::KAPPA + i], x[ix::ALPHA + i]);
+                    (kappa, alpha, camber_increment(i, pp, ax.gamma_t))
                 } else {
-                    ax.kappa(pp, state.spin_rad_per_s(i))
-                };
-                let alpha = if pp.lag.1 {
-                    x[ix::ALPHA + i]
-                } else {
-                    ax.alpha()
-                };
-                let f = if pp.lag.0 && pp.lag.1 {
-                    camber_increment(i, pp, ax.gamma_t)
-                } else {
-                    tyre_forces(&c.wheel, pp.fz, kappa, alpha, ax.gamma_t, ax.vcx)
-                        .map_err(tyre_err)?
+                    let vc = ax.speeds(&pp.v_p_earth);
+                    let kappa = if pp.lag.0 {
+                        x[ix::KAPPA + i]
+                    } else {
+                        vc.kappa(pp, state.spin_rad_per_s(i))
+                    };
+                    let alpha = if pp.lag.1 {
+                        x[ix::ALPHA + i]
+                    } else {
+                        vc.alpha()
+                    };
+                    let f = tyre_forces(&c.wheel, pp.fz, kappa, alpha, ax.gamma_t, vc.vcx)
+                        .map_err(tyre_err)?;
+                    (kappa, alpha, f)
                 };
                 let (fbx, fby) = ax.body_xy(&rot, f.0, f.1);
                 let g = [fbx, fby, f.2];
@@ -765,8 +783,9 @@ pub(crate) fn derivative(
             None => (wheel_axes(pp), pp.forces),
         };
         // The kinematic slips the relaxed ones follow.
-        let (alpha_k, kappa_k) = (ax.alpha(), ax.kappa(pp, spin));
-        let (vcx, h, l) = (ax.vcx, ax.h, ax.l);
+        let vc = ax.speeds(&pp.v_p_earth);
+        let (alpha_k, kappa_k) = (vc.alpha(), vc.kappa(pp, spin));
+        let (vcx, h, l) = (vc.vcx, ax.h, ax.l);
         // First-order relaxation (Pacejka 2012, ch. 7; the rate form of
         // `kandc_tyre::RelaxedSlip`): σ dκ'/dt = |Vx| (κ − κ').
         if pp.lag.0 {

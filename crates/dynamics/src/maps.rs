@@ -460,3 +460,40 @@ pub(crate) fn sin_cos_added(a: (f64, f64), d: f64) -> (f64, f64) {
     let (sd, cd) = sin_cos(d);
     (sa * cd + ca * sd, ca * cd - sa * sd)
 }
+
+/// `atan x`. Below [`SERIES_ANGLE_RAD`] in magnitude from its Taylor series (Abramowitz &
+/// Stegun 1964, 4.4.42) to the term in `x¹⁷`, whose remainder (below `x¹⁹/19`: 5e-21 at
+/// 0.1) lies far under a unit in the last place; above it the library's. A wheel's slip
+/// angle is such a small argument outside the limit.
+#[must_use]
+pub(crate) fn atan(x: f64) -> f64 {
+    if x.abs() > SERIES_ANGLE_RAD {
+        return x.atan();
+    }
+    let x2 = x * x;
+    let tail = -1.0 / 3.0
+        + x2 * (1.0 / 5.0
+            + x2 * (-1.0 / 7.0
+                + x2 * (1.0 / 9.0
+                    + x2 * (-1.0 / 11.0
+                        + x2 * (1.0 / 13.0 + x2 * (-1.0 / 15.0 + x2 * (1.0 / 17.0)))))));
+    x + x * x2 * tail
+}
+
+/// `asin x`. Below [`SERIES_ANGLE_RAD`] in magnitude from its Taylor series (Abramowitz &
+/// Stegun 1964, 4.4.40) to the term in `x¹⁵`, whose remainder (below `0.012 x¹⁷`: 1.2e-19
+/// at 0.1) lies far under a unit in the last place; above it the library's. A wheel's
+/// inclination is such a small argument.
+#[must_use]
+pub(crate) fn asin(x: f64) -> f64 {
+    if x.abs() > SERIES_ANGLE_RAD {
+        return x.asin();
+    }
+    let x2 = x * x;
+    let tail = 1.0 / 6.0
+        + x2 * (3.0 / 40.0
+            + x2 * (5.0 / 112.0
+                + x2 * (35.0 / 1152.0
+                    + x2 * (63.0 / 2816.0 + x2 * (231.0 / 13312.0 + x2 * (143.0 / 10240.0))))));
+    x + x * x2 * tail
+}
