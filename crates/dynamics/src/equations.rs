@@ -579,11 +579,13 @@ pub(crate) fn derivative(
     }
     // Compliance deflections, with each corner's compliance matrix at its travel looked up
     // once per evaluation (the fixed point below applies it several times).
-    let compliance: [[[f64; 3]; 4]; 4] = if full && settings.exact.is_none() {
-        std::array::from_fn(|i| model.corners[i].compliance.at(state.travel_m(i)))
-    } else {
-        [[[0.0; 3]; 4]; 4]
-    };
+    // (Filled in place: through `array::from_fn` the 384 bytes were copied once more.)
+    let mut compliance = [[[0.0; 3]; 4]; 4];
+    if full && settings.exact.is_none() {
+        for (i, (m, c)) in compliance.iter_mut().zip(&model.corners).enumerate() {
+            *m = c.compliance.at(state.travel_m(i));
+        }
+    }
     let mut deflect = |loads: &[[f64; 3]; 4]| -> Result<[[f64; 4]; 4], DynamicsError> {
         if !full {
             Ok([[0.0; 4]; 4])

@@ -450,14 +450,28 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     (sin, cos)
 }
 
+/// Largest magnitude of an increment (rad) whose sine and cosine [`sin_cos_added`] takes
+/// from the shorter series.
+const SHORT_SERIES_ANGLE_RAD: f64 = 0.01;
+
 /// `(sin(a + d), cos(a + d))` from `(sin a, cos a)` and a small increment `d` (rad) by the
-/// angle-addition formulas (Abramowitz & Stegun 1964, 4.3.16 and 4.3.17) with
-/// [`sin_cos`] of the increment: a compliance deflection (mrad) of a steered wheel costs no
-/// library call whatever its steer.
+/// angle-addition formulas (Abramowitz & Stegun 1964, 4.3.16 and 4.3.17): a compliance
+/// deflection (mrad) of a steered wheel costs no library call whatever its steer. The
+/// increment's sine and cosine below [`SHORT_SERIES_ANGLE_RAD`] from the series to `d⁷` and
+/// `d⁶` (remainders below `d⁹/9!` and `d⁸/8!`: 3e-24 and 3e-21 at 0.01 rad), else
+/// [`sin_cos`].
 #[must_use]
 pub(crate) fn sin_cos_added(a: (f64, f64), d: f64) -> (f64, f64) {
     let (sa, ca) = a;
-    let (sd, cd) = sin_cos(d);
+    let (sd, cd) = if d.abs() > SHORT_SERIES_ANGLE_RAD {
+        sin_cos(d)
+    } else {
+        let d2 = d * d;
+        (
+            d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))),
+            1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0))),
+        )
+    };
     (sa * cd + ca * sd, ca * cd - sa * sd)
 }
 
