@@ -748,14 +748,24 @@ pub(crate) fn derivative(
     let mut coupling = [SVector::<f64, 6>::zeros(); 4];
     let mut diagonal = [0.0; 4];
     let mut f = SVector::<f64, 10>::zeros();
-    let mut dx = SVector::<f64, N_STATE>::zeros();
-    let mut outs = [CornerOut::default(); 4];
+    // The result built in place (its 432 bytes are then moved once, not assembled from
+    // copies).
+    let mut out = Evaluated {
+        dx: SVector::<f64, N_STATE>::zeros(),
+        corners: [CornerOut::default(); 4],
+        acc: Vector3::zeros(),
+    };
+    let Evaluated {
+        dx, corners: outs, ..
+    } = &mut out;
     let m_total = settings.constants.total_mass_kg;
     let inertia = settings.constants.inertia;
     body.fixed_view_mut::<3, 3>(0, 0)
         .copy_from(&(Matrix3::identity() * m_total));
     body.fixed_view_mut::<3, 3>(3, 3).copy_from(&inertia);
-    let mut fv = g_b * m_total - w.cross(&v) * model.sprung_mass_kg;
+    // The body's transport acceleration `ω × v`, shared by every mass.
+    let wxv = w.cross(&v);
+    let mut fv = g_b * m_total - wxv * model.sprung_mass_kg;
     let mut fw = -w.cross(&(inertia * w));
     if let Some(a) = &model.aero {
         fv.x -= 0.5 * a.air_density_kg_per_m3 * a.drag_area_m2 * v.x * v.x.abs();
@@ -828,8 +838,7 @@ pub(crate) fn derivative(
         q += c.bump_stop.force_and_energy(s).0 + c.rebound_stop.force_and_energy(s).0;
         q += f_b.dot(&jp) + m_b.dot(&omega_s) + td * axis.dot(&omega_s);
         q += mu * g_b.dot(&g.jw);
-        let a_vel =
-            w.cross(&v) + w.cross(&w.cross(&g.r)) + 2.0 * w.cross(&(g.jw * sd)) + g.jw2 * sd * sd;
+        let a_vel = wxv + w.cross(&w.cross(&g.r)) + 2.0 * w.cross(&(g.jw * sd)) + g.jw2 * sd * sd;
         q -= mu * g.jw.dot(&a_vel);
         fv += f_b - a_vel * mu;
         fw += p.cross(&f_b) + m_b + g.r.cross(&(g_b * mu))
@@ -923,9 +932,6 @@ pub(crate) fn derivative(
         + steer.column_damping_n_m_s_per_rad * (sw_rate - thd)
         + rack_torque)
         / steer.inertia_kg_m2;
-    Ok(Evaluated {
-        dx,
-        corners: outs,
-        acc: vdot + w.cross(&v),
-    })
+    out.acc = vdot + wxv;
+    Ok(out)
 }

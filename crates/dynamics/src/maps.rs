@@ -172,6 +172,9 @@ impl<const N: usize> TravelMapSet<N> {
     }
 
     /// `[(y(s), dy/ds(s))]` of each map at travel `s` (m).
+    // Reason: out of line, the values go through memory on their way to the caller.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
     pub(crate) fn eval(&self, s: f64) -> [(f64, f64); N] {
         let end = s.clamp(self.min_m, self.max_m);
         let xi = end / self.scale_m;
@@ -190,6 +193,9 @@ impl<const N: usize> TravelMapSet<N> {
     }
 
     /// `[(y(s), dy/ds(s), d²y/ds²(s))]` of each map at travel `s` (m).
+    // Reason: as for `eval`.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
     pub(crate) fn eval_with_second_derivative(&self, s: f64) -> [(f64, f64, f64); N] {
         let end = s.clamp(self.min_m, self.max_m);
         let xi = end / self.scale_m;
