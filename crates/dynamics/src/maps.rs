@@ -131,7 +131,7 @@ const SET_ROWS: usize = 6;
 /// recurrences of all maps side by side over coefficient rows padded with zeros at the high
 /// end (a leading zero leaves Horner's recurrence exactly as it was), so that the values are
 /// bit for bit those of [`TravelMap::eval`] and [`TravelMap::eval_with_second_derivative`]
-/// on each map, in fixed-size loops the compiler unrolls and vectorises.
+/// on each map, in fixed-size loops the compiler unrolls (no loop over a `Vec`).
 #[derive(Debug, Clone)]
 pub(crate) struct TravelMapSet<const N: usize> {
     /// Coefficient rows, highest order first: `rows[j][m]` of map `m`.
@@ -516,4 +516,88 @@ pub(crate) fn asin(x: f64) -> f64 {
                 + x2 * (35.0 / 1152.0
                     + x2 * (63.0 / 2816.0 + x2 * (231.0 / 13312.0 + x2 * (143.0 / 10240.0))))));
     x + x * x2 * tail
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Angles inside and beyond the series' range, rad.
+    fn angles() -> impl Iterator<Item = f64> {
+        (-300..=300)
+            .map(|k| f64::from(k) * 1.0e-3)
+            .chain([0.5, -1.3, 2.9, 1.0e-9])
+    }
+
+    /// The series agree with the library's functions to rounding (two units in the last
+    /// place of a value of order one, or of the argument for the odd functions).
+    #[test]
+    fn small_angle_series_agree_with_the_library() {
+        for x in angles() {
+            let (s, c) = sin_cos(x);
+            let scale = x.abs().max(f64::MIN_POSITIVE);
+            assert!((s - x.sin()).abs() <= 2.0 * f64::EPSILON * scale, "sin {x}");
+            assert!((c - x.cos()).abs() <= 2.0 * f64::EPSILON, "cos {x}");
+            let t = x.clamp(-1.0, 1.0);
+            assert!(
+                (asin(t) - t.asin()).abs() <= 2.0 * f64::EPSILON * scale,
+                "asin {x}"
+            );
+            assert!(
+                (atan(x) - x.atan()).abs() <= 2.0 * f64::EPSILON * scale,
+                "atan {x}"
+            );
+        }
+    }
+
+    /// The angle-addition form agrees with the library's sine and cosine of the sum, for
+    /// increments in both series' ranges and beyond.
+    #[test]
+    fn added_increment_agrees_with_the_library() {
+        for a in [0.0_f64, 0.04, -0.3, 1.2, -2.5] {
+            for d in angles() {
+                let (s, c) = sin_cos_added(a.sin_cos(), d);
+                assert!(
+                    (s - (a + d).sin()).abs() <= 4.0 * f64::EPSILON,
+                    "sin {a} + {d}"
+                );
+                assert!(
+                    (c - (a + d).cos()).abs() <= 4.0 * f64::EPSILON,
+                    "cos {a} + {d}"
+                );
+            }
+        }
+    }
+
+    /// A set gives each map's own values bit for bit, inside the range and on the tangent
+    /// continuations, and refuses maps of different ranges.
+    #[test]
+    fn a_set_of_maps_is_each_map_bit_for_bit() {
+        let travel: Vec<f64> = (-16..=16).map(|k| f64::from(k) * 5.0e-3).collect();
+        let fit = |f: &dyn Fn(f64) -> f64, degree| {
+            let values: Vec<f64> = travel.iter().map(|&s| f(s)).collect();
+            TravelMap::fit(&travel, &values, degree).expect("fits")
+        };
+        let maps = [
+            fit(&|s| 0.3 + 0.1 * s - 2.0 * s * s + 7.0 * s.powi(5), 5),
+            fit(&|s| (3.0 * s).sin(), 4),
+            fit(&|s| -0.02 * s, 1),
+        ];
+        let set = TravelMapSet::new([&maps[0], &maps[1], &maps[2]]).expect("one range");
+        for s in (-120..=120).map(|k| f64::from(k) * 1.0e-3) {
+            let with = set.eval_with_second_derivative(s);
+            let without = set.eval(s);
+            for (m, map) in maps.iter().enumerate() {
+                let (y, dy, d2) = map.eval_with_second_derivative(s);
+                let (y1, dy1) = map.eval(s);
+                assert_eq!(with[m].0.to_bits(), y.to_bits(), "value {m} at {s}");
+                assert_eq!(with[m].1.to_bits(), dy.to_bits(), "slope {m} at {s}");
+                assert_eq!(with[m].2.to_bits(), d2.to_bits(), "curvature {m} at {s}");
+                assert_eq!(without[m].0.to_bits(), y1.to_bits(), "value {m} at {s}");
+                assert_eq!(without[m].1.to_bits(), dy1.to_bits(), "slope {m} at {s}");
+            }
+        }
+        let other = TravelMap::linear(0.0, 1.0);
+        assert!(TravelMapSet::new([&maps[0], &other]).is_none());
+    }
 }
