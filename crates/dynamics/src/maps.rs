@@ -123,6 +123,106 @@ impl TravelMap {
     }
 }
 
+/// Most coefficients of a map in a [`TravelMapSet`] (polynomials of degree 5 and below).
+const SET_ROWS: usize = 6;
+
+/// `N` travel maps over one range (the same `scale_m`, `min_m`, `max_m`: maps fitted to one
+/// sweep) evaluated together at one travel: the scaled travel once, and the Horner
+/// recurrences of all maps side by side over coefficient rows padded with zeros at the high
+/// end (a leading zero leaves Horner's recurrence exactly as it was), so that the values are
+/// bit for bit those of [`TravelMap::eval`] and [`TravelMap::eval_with_second_derivative`]
+/// on each map, in fixed-size loops the compiler unrolls (no loop over a `Vec`).
+#[derive(Debug, Clone)]
+pub(crate) struct TravelMapSet<const N: usize> {
+    /// Coefficient rows, highest order first: `rows[j][m]` of map `m`.
+    rows: [[f64; N]; SET_ROWS],
+    scale_m: f64,
+    min_m: f64,
+    max_m: f64,
+}
+
+impl<const N: usize> TravelMapSet<N> {
+    /// The set of `maps`, or `None` where they do not share one range or one has more than
+    /// [`SET_ROWS`] coefficients.
+    pub(crate) fn new(maps: [&TravelMap; N]) -> Option<Self> {
+        let first = maps.first()?;
+        let fits = |m: &&TravelMap| {
+            m.scale_m.to_bits() == first.scale_m.to_bits()
+                && m.min_m.to_bits() == first.min_m.to_bits()
+                && m.max_m.to_bits() == first.max_m.to_bits()
+                && m.coefficients.len() <= SET_ROWS
+        };
+        if !maps.iter().all(fits) {
+            return None;
+        }
+        Some(Self {
+            rows: std::array::from_fn(|j| {
+                std::array::from_fn(|m| {
+                    maps[m]
+                        .coefficients
+                        .get(SET_ROWS - 1 - j)
+                        .copied()
+                        .unwrap_or(0.0)
+                })
+            }),
+            scale_m: first.scale_m,
+            min_m: first.min_m,
+            max_m: first.max_m,
+        })
+    }
+
+    /// `[(y(s), dy/ds(s))]` of each map at travel `s` (m).
+    // Reason: out of line, the values go through memory on their way to the caller.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
+    pub(crate) fn eval(&self, s: f64) -> [(f64, f64); N] {
+        let end = s.clamp(self.min_m, self.max_m);
+        let xi = end / self.scale_m;
+        let mut y = [0.0; N];
+        let mut dy = [0.0; N];
+        for row in &self.rows {
+            for m in 0..N {
+                dy[m] = dy[m] * xi + y[m];
+                y[m] = y[m] * xi + row[m];
+            }
+        }
+        std::array::from_fn(|m| {
+            let slope = dy[m] / self.scale_m;
+            (y[m] + slope * (s - end), slope)
+        })
+    }
+
+    /// `[(y(s), dy/ds(s), d²y/ds²(s))]` of each map at travel `s` (m).
+    // Reason: as for `eval`.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
+    pub(crate) fn eval_with_second_derivative(&self, s: f64) -> [(f64, f64, f64); N] {
+        let end = s.clamp(self.min_m, self.max_m);
+        let xi = end / self.scale_m;
+        let mut y = [0.0; N];
+        let mut dy = [0.0; N];
+        let mut d2 = [0.0; N];
+        for row in &self.rows {
+            for m in 0..N {
+                d2[m] = d2[m] * xi + 2.0 * dy[m];
+                dy[m] = dy[m] * xi + y[m];
+                y[m] = y[m] * xi + row[m];
+            }
+        }
+        let outside = s < self.min_m || s > self.max_m;
+        let curvature_scale = self.scale_m * self.scale_m;
+        std::array::from_fn(|m| {
+            let slope = dy[m] / self.scale_m;
+            let curvature = if outside {
+                0.0
+            } else {
+                d2[m] / curvature_scale
+            };
+            (y[m] + slope * (s - end), slope, curvature)
+        })
+    }
+}
+
 /// The damper's force along its axis vs its rate of extension.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum DamperCurve {
@@ -326,5 +426,178 @@ pub(crate) fn positive(name: &str, value: f64) -> Result<(), DynamicsError> {
             value,
             reason: "must be finite and positive",
         })
+    }
+}
+
+/// Largest magnitude of an angle (rad) whose sine and cosine [`sin_cos`] takes from their
+/// Taylor series.
+const SERIES_ANGLE_RAD: f64 = 0.1;
+
+/// `(sin x, cos x)` of an angle `x` (rad). Below [`SERIES_ANGLE_RAD`] in magnitude from the
+/// Taylor series (Abramowitz & Stegun, *Handbook of Mathematical Functions*, 1964, 4.3.65 and
+/// 4.3.66) to the terms in `x⁹` and `x¹⁰`, whose remainders (below `x¹¹/11!` and `x¹²/12!`:
+/// 3e-19 and 2e-21 at 0.1 rad) lie far under a unit in the last place, so that the result
+/// is the library's to rounding; above it the library's `sin_cos`. The wheels' steer and
+/// lean and the body's roll and pitch are such small angles: the series costs a fifth of the
+/// library's call.
+#[must_use]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() > SERIES_ANGLE_RAD {
+        return x.sin_cos();
+    }
+    let x2 = x * x;
+    let sin = x + x
+        * x2
+        * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362_880.0))));
+    let cos = 1.0
+        + x2 * (-0.5
+            + x2 * (1.0 / 24.0
+                + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3_628_800.0)))));
+    (sin, cos)
+}
+
+/// Largest magnitude of an increment (rad) whose sine and cosine [`sin_cos_added`] takes
+/// from the shorter series.
+const SHORT_SERIES_ANGLE_RAD: f64 = 0.01;
+
+/// `(sin(a + d), cos(a + d))` from `(sin a, cos a)` and a small increment `d` (rad) by the
+/// angle-addition formulas (Abramowitz & Stegun 1964, 4.3.16 and 4.3.17): a compliance
+/// deflection (mrad) of a steered wheel costs no library call whatever its steer. The
+/// increment's sine and cosine below [`SHORT_SERIES_ANGLE_RAD`] from the series to `d⁷` and
+/// `d⁶` (remainders below `d⁹/9!` and `d⁸/8!`: 3e-24 and 3e-21 at 0.01 rad), else
+/// [`sin_cos`].
+#[must_use]
+pub(crate) fn sin_cos_added(a: (f64, f64), d: f64) -> (f64, f64) {
+    let (sa, ca) = a;
+    let (sd, cd) = if d.abs() > SHORT_SERIES_ANGLE_RAD {
+        sin_cos(d)
+    } else {
+        let d2 = d * d;
+        (
+            d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))),
+            1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0))),
+        )
+    };
+    (sa * cd + ca * sd, ca * cd - sa * sd)
+}
+
+/// `atan x`. Below [`SERIES_ANGLE_RAD`] in magnitude from its Taylor series (Abramowitz &
+/// Stegun 1964, 4.4.42) to the term in `x¹⁷`, whose remainder (below `x¹⁹/19`: 5e-21 at
+/// 0.1) lies far under a unit in the last place; above it the library's. A wheel's slip
+/// angle is such a small argument outside the limit.
+#[must_use]
+pub(crate) fn atan(x: f64) -> f64 {
+    if x.abs() > SERIES_ANGLE_RAD {
+        return x.atan();
+    }
+    let x2 = x * x;
+    let tail = -1.0 / 3.0
+        + x2 * (1.0 / 5.0
+            + x2 * (-1.0 / 7.0
+                + x2 * (1.0 / 9.0
+                    + x2 * (-1.0 / 11.0
+                        + x2 * (1.0 / 13.0 + x2 * (-1.0 / 15.0 + x2 * (1.0 / 17.0)))))));
+    x + x * x2 * tail
+}
+
+/// `asin x`. Below [`SERIES_ANGLE_RAD`] in magnitude from its Taylor series (Abramowitz &
+/// Stegun 1964, 4.4.40) to the term in `x¹⁵`, whose remainder (below `0.012 x¹⁷`: 1.2e-19
+/// at 0.1) lies far under a unit in the last place; above it the library's. A wheel's
+/// inclination is such a small argument.
+#[must_use]
+pub(crate) fn asin(x: f64) -> f64 {
+    if x.abs() > SERIES_ANGLE_RAD {
+        return x.asin();
+    }
+    let x2 = x * x;
+    let tail = 1.0 / 6.0
+        + x2 * (3.0 / 40.0
+            + x2 * (5.0 / 112.0
+                + x2 * (35.0 / 1152.0
+                    + x2 * (63.0 / 2816.0 + x2 * (231.0 / 13312.0 + x2 * (143.0 / 10240.0))))));
+    x + x * x2 * tail
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Angles inside and beyond the series' range, rad.
+    fn angles() -> impl Iterator<Item = f64> {
+        (-300..=300)
+            .map(|k| f64::from(k) * 1.0e-3)
+            .chain([0.5, -1.3, 2.9, 1.0e-9])
+    }
+
+    /// The series agree with the library's functions to rounding (two units in the last
+    /// place of a value of order one, or of the argument for the odd functions).
+    #[test]
+    fn small_angle_series_agree_with_the_library() {
+        for x in angles() {
+            let (s, c) = sin_cos(x);
+            let scale = x.abs().max(f64::MIN_POSITIVE);
+            assert!((s - x.sin()).abs() <= 2.0 * f64::EPSILON * scale, "sin {x}");
+            assert!((c - x.cos()).abs() <= 2.0 * f64::EPSILON, "cos {x}");
+            let t = x.clamp(-1.0, 1.0);
+            assert!(
+                (asin(t) - t.asin()).abs() <= 2.0 * f64::EPSILON * scale,
+                "asin {x}"
+            );
+            assert!(
+                (atan(x) - x.atan()).abs() <= 2.0 * f64::EPSILON * scale,
+                "atan {x}"
+            );
+        }
+    }
+
+    /// The angle-addition form agrees with the library's sine and cosine of the sum, for
+    /// increments in both series' ranges and beyond.
+    #[test]
+    fn added_increment_agrees_with_the_library() {
+        for a in [0.0_f64, 0.04, -0.3, 1.2, -2.5] {
+            for d in angles() {
+                let (s, c) = sin_cos_added(a.sin_cos(), d);
+                assert!(
+                    (s - (a + d).sin()).abs() <= 4.0 * f64::EPSILON,
+                    "sin {a} + {d}"
+                );
+                assert!(
+                    (c - (a + d).cos()).abs() <= 4.0 * f64::EPSILON,
+                    "cos {a} + {d}"
+                );
+            }
+        }
+    }
+
+    /// A set gives each map's own values bit for bit, inside the range and on the tangent
+    /// continuations, and refuses maps of different ranges.
+    #[test]
+    fn a_set_of_maps_is_each_map_bit_for_bit() {
+        let travel: Vec<f64> = (-16..=16).map(|k| f64::from(k) * 5.0e-3).collect();
+        let fit = |f: &dyn Fn(f64) -> f64, degree| {
+            let values: Vec<f64> = travel.iter().map(|&s| f(s)).collect();
+            TravelMap::fit(&travel, &values, degree).expect("fits")
+        };
+        let maps = [
+            fit(&|s| 0.3 + 0.1 * s - 2.0 * s * s + 7.0 * s.powi(5), 5),
+            fit(&|s| (3.0 * s).sin(), 4),
+            fit(&|s| -0.02 * s, 1),
+        ];
+        let set = TravelMapSet::new([&maps[0], &maps[1], &maps[2]]).expect("one range");
+        for s in (-120..=120).map(|k| f64::from(k) * 1.0e-3) {
+            let with = set.eval_with_second_derivative(s);
+            let without = set.eval(s);
+            for (m, map) in maps.iter().enumerate() {
+                let (y, dy, d2) = map.eval_with_second_derivative(s);
+                let (y1, dy1) = map.eval(s);
+                assert_eq!(with[m].0.to_bits(), y.to_bits(), "value {m} at {s}");
+                assert_eq!(with[m].1.to_bits(), dy.to_bits(), "slope {m} at {s}");
+                assert_eq!(with[m].2.to_bits(), d2.to_bits(), "curvature {m} at {s}");
+                assert_eq!(without[m].0.to_bits(), y1.to_bits(), "value {m} at {s}");
+                assert_eq!(without[m].1.to_bits(), dy1.to_bits(), "slope {m} at {s}");
+            }
+        }
+        let other = TravelMap::linear(0.0, 1.0);
+        assert!(TravelMapSet::new([&maps[0], &other]).is_none());
     }
 }
