@@ -54,8 +54,9 @@ use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 use crate::controls::Controls;
 use crate::error::DynamicsError;
-use crate::maps::{TravelMapSet, asin, atan, sin_cos, sin_cos_added};
+use crate::maps::TravelMapSet;
 use crate::model::{AligningMoment, Corner, Side, VehicleModel};
+use crate::small_angle::{asin, atan, sin_cos, sin_cos_added};
 use crate::state::{N_STATE, State, ix};
 
 /// Floor of `|Vcx|` in the slip definitions, m/s.

@@ -138,6 +138,7 @@ pub mod maps;
 pub mod metrics;
 pub mod model;
 pub mod simulate;
+mod small_angle;
 mod state;
 mod steady;
 

@@ -67,9 +67,9 @@ impl State {
     /// is built from (the Euler-angle rates need them too): one `sin_cos` per angle.
     pub(crate) fn attitude(&self) -> Attitude {
         let (phi, theta, psi) = self.angles_rad();
-        // Roll and pitch are small angles (`maps::sin_cos`'s series), yaw is any.
-        let (sr, cr) = crate::maps::sin_cos(phi);
-        let (sp, cp) = crate::maps::sin_cos(theta);
+        // Roll and pitch are small angles (`small_angle::sin_cos`'s series), yaw is any.
+        let (sr, cr) = crate::small_angle::sin_cos(phi);
+        let (sp, cp) = crate::small_angle::sin_cos(theta);
         let (sy, cy) = psi.sin_cos();
         // R = Rz(ψ) Ry(θ) Rx(φ) written out, term for term as nalgebra's
         // `Rotation3::from_euler_angles` forms it.
