@@ -284,25 +284,59 @@ impl Track {
         self.lanes[2].x_end_m
     }
 
-    /// The least clearance (m) of the body from the cones' bases while its centre of mass
+    /// Whether the body clears the cones' bases by `margin` (m) while its centre of mass
     /// follows one quintic step from `(xa, ya)` to `(xb, yb)` (heading along the tangent),
-    /// sampled every [`REFERENCE_STEP_M`] from a body length before to a body length after.
-    fn step_clearance_m(&self, body: &Body, from: (f64, f64), to: (f64, f64)) -> f64 {
+    /// sampled every [`REFERENCE_STEP_M`] from a body length before to a body length after:
+    /// the clearance at every sample from every cone within a body length is at least
+    /// `margin`.
+    ///
+    /// The answer is known at the first pair closer than `margin`, and most windows of the
+    /// planner's grid fail where the window before them failed (the same cone, the same
+    /// station): `hint` holds that pair, `(x, cone index)`, and is tried first, at the
+    /// window's sample nearest that `x`, then every pair in order; a failure found sets it.
+    /// The pairs tried are those of the scan, so the answer is the scan's.
+    fn step_clears(
+        &self,
+        body: &Body,
+        from: (f64, f64),
+        to: (f64, f64),
+        margin: f64,
+        hint: &mut Option<(f64, usize)>,
+    ) -> bool {
         let ((xa, ya), (xb, yb)) = (from, to);
         let (d, h) = (xb - xa, yb - ya);
-        let mut least = f64::INFINITY;
+        let mut xs = Vec::new();
         let mut x = xa - body.length_m;
         while x <= xb + body.length_m {
-            let (f, df) = smooth_step((x - xa) / d);
-            let (y, yaw) = (ya + h * f, (h * df / d).atan());
-            for c in &self.cones {
-                if (c.x_m - x).abs() <= body.length_m + c.radius_m {
-                    least = least.min(body.distance_m(x, y, yaw, c.x_m, c.y_m) - c.radius_m);
-                }
-            }
+            xs.push(x);
             x += REFERENCE_STEP_M;
         }
-        least
+        // The centre of mass's y and heading at station x.
+        let pose = |x: f64| {
+            let (f, df) = smooth_step((x - xa) / d);
+            (ya + h * f, (h * df / d).atan())
+        };
+        let fails = |x: f64, (y, yaw): (f64, f64), c: &Cone| {
+            (c.x_m - x).abs() <= body.length_m + c.radius_m
+                && body.distance_m(x, y, yaw, c.x_m, c.y_m) - c.radius_m < margin
+        };
+        if let Some((hx, hc)) = *hint
+            && let Some(&x) = xs
+                .iter()
+                .min_by(|p, q| (*p - hx).abs().total_cmp(&(*q - hx).abs()))
+            && fails(x, pose(x), &self.cones[hc])
+        {
+            *hint = Some((x, hc));
+            return false;
+        }
+        for &x in &xs {
+            let p = pose(x);
+            if let Some(i) = self.cones.iter().position(|c| fails(x, p, c)) {
+                *hint = Some((x, i));
+                return false;
+            }
+        }
+        true
     }
 
     /// The step from level `ya` to level `yb` of least peak curvature, its start in
@@ -326,9 +360,10 @@ impl Track {
         // Longest first: the first that clears has the least peak curvature; ties keep the
         // grid's order (deterministic).
         windows.sort_by(|p, q| (q.1 - q.0).total_cmp(&(p.1 - p.0)));
+        let mut hint = None;
         windows
             .into_iter()
-            .find(|&(xa, xb)| self.step_clearance_m(body, (xa, ya), (xb, yb)) >= margin)
+            .find(|&(xa, xb)| self.step_clears(body, (xa, ya), (xb, yb), margin, &mut hint))
             .map(|(xa, xb)| {
                 let d = xb - xa;
                 ((xa, xb), STEP_PEAK_CURVATURE * (yb - ya).abs() / (d * d))
