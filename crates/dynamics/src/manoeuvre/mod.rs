@@ -193,6 +193,49 @@ impl Manoeuvre {
         })
     }
 
+    /// The runs of [`Self::runs`], each cut to a duration that usually holds everything the
+    /// metrics read: the slowly increasing steer's
+    /// ([`SlowlyIncreasingSteer::metrics_duration_s`]) and the sine with dwell's
+    /// ([`SineWithDwell::metrics_duration_s`]); the other manoeuvres' runs whole. A run's
+    /// record is the start of the whole run's record (the simulation is causal and its
+    /// driver's inputs depend on time, not on the run's length), and
+    /// [`Self::record_suffices`] tells whether it gives the whole run's metrics; a caller
+    /// simulates the whole run of those that do not.
+    pub fn metrics_runs(&self, vehicle: &VehicleInfo) -> Result<Vec<Run>, ManoeuvreError> {
+        let mut runs = self.runs(vehicle)?;
+        match self {
+            Self::SlowlyIncreasingSteer(m) => {
+                runs[0].duration_s = m.metrics_duration_s(vehicle);
+            }
+            Self::SineDwell(m) => {
+                for (run, d) in runs.iter_mut().zip(m.series()) {
+                    run.duration_s = m.metrics_duration_s(&d);
+                }
+            }
+            _ => {}
+        }
+        Ok(runs)
+    }
+
+    /// Whether `history`, the record of run `index` of [`Self::metrics_runs`], gives the
+    /// metrics the record of the whole run of [`Self::runs`] gives
+    /// ([`crate::metrics::sine_dwell::sis_record_suffices`],
+    /// [`crate::metrics::sine_dwell::dwell_record_suffices`]); always for the manoeuvres
+    /// whose runs are not cut. `false` for an index without a run.
+    #[must_use]
+    pub fn record_suffices(&self, index: usize, history: &[Sample]) -> bool {
+        match self {
+            Self::SlowlyIncreasingSteer(m) => {
+                index == 0 && metrics::sine_dwell::sis_record_suffices(m, history)
+            }
+            Self::SineDwell(m) => m
+                .series()
+                .get(index)
+                .is_some_and(|run| metrics::sine_dwell::dwell_record_suffices(m, run, history)),
+            _ => index == 0,
+        }
+    }
+
     /// The metrics from the recorded histories, one per run of [`Self::runs`], in order.
     pub fn metrics(
         &self,

@@ -24,6 +24,8 @@ use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 
+use kandc_handling3dof::params::GRAVITY_M_PER_S2;
+
 use super::error::{ManoeuvreError, non_negative, positive};
 use super::step::speed;
 use super::{Run, VehicleInfo};
@@ -105,7 +107,35 @@ impl SlowlyIncreasingSteer {
             driver: coasting(v, profile),
         }
     }
+
+    /// A duration that usually holds everything the metrics read, s: the ramp up to
+    /// [`SIS_ANGLE_FACTOR`] times the steering-wheel angle at which the linear car of `v`
+    /// reaches the fit range's upper end, and [`SIS_TIME_MARGIN_S`] more, at most the whole
+    /// run. The linear car's angle is the steady-state single-track relation
+    /// `delta_sw = i_s (L / u^2 + K) a_y` (the drivers' model, [`VehicleInfo`]) at the start
+    /// speed. Whether a record of that length does hold it is read from the record
+    /// ([`crate::metrics::sine_dwell::sis_record_suffices`]).
+    #[must_use]
+    pub fn metrics_duration_s(&self, v: &VehicleInfo) -> f64 {
+        let a_hi = self.fit_range_g[1] * GRAVITY_M_PER_S2;
+        let u = self.speed_m_per_s;
+        let angle = v.steering_ratio * (v.wheelbase_m / (u * u) + v.understeer_rad_per_m_s2) * a_hi;
+        let end = self.profile().end_s();
+        (self.start_s + SIS_ANGLE_FACTOR * angle.abs() / self.rate_rad_per_s + SIS_TIME_MARGIN_S)
+            .min(end)
+    }
 }
+
+/// How many times the linear car's steering-wheel angle at the upper end of the slowly
+/// increasing steer's fit range [`SlowlyIncreasingSteer::metrics_duration_s`] allows for: a
+/// real car needs more than the linear one as its tyres saturate (the reference saloon 1.14
+/// times at 0.375 g).
+pub const SIS_ANGLE_FACTOR: f64 = 1.5;
+/// Time beyond that angle, s.
+pub const SIS_TIME_MARGIN_S: f64 = 0.5;
+/// Time recorded past the last instant the sine-with-dwell metrics interpolate, s (five
+/// control periods of 10 ms: the interpolation needs a sample beyond the instant).
+pub const DWELL_TIME_MARGIN_S: f64 = 0.05;
 
 fn coasting(v: &VehicleInfo, steering: SteeringProfile) -> ManoeuvreDriver {
     ManoeuvreDriver::OpenLoop(OpenLoop {
@@ -269,5 +299,16 @@ impl SineWithDwell {
                 driver: coasting(v, self.profile(r)),
             })
             .collect()
+    }
+
+    /// The duration that holds everything the metrics of `run` read, s: past 1.75 s after
+    /// COS and 1.07 s after BOS by [`DWELL_TIME_MARGIN_S`], at most the run's
+    /// `cos_s + after_cos_s`. Whether a record of that length does hold it (the yaw-rate
+    /// peak inside) is read from the record
+    /// ([`crate::metrics::sine_dwell::dwell_record_suffices`]).
+    #[must_use]
+    pub fn metrics_duration_s(&self, run: &DwellRun) -> f64 {
+        let last = (self.cos_s() + 1.75).max(self.bos_s(run) + 1.07);
+        (last + DWELL_TIME_MARGIN_S).min(self.cos_s() + self.after_cos_s)
     }
 }

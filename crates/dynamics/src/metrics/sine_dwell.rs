@@ -104,6 +104,54 @@ pub fn sis_metrics(
     }
 }
 
+/// Whether `samples`, the record of a slowly increasing steer `m` from its start, possibly
+/// stopped before the end of the ramp, gives the metrics any longer record of the same run
+/// gives ([`sis_metrics`]): it does when its metrics are found. They then reached the fit
+/// range's upper end, the zeroing reads only the samples before the steer starts and the fit
+/// only those of the rise up to the first sample at that end, all inside the record; the
+/// samples after it enter only through the test that the end was reached (and the record's
+/// check that every sample is finite, which a run's simulation keeps). A record whose metrics
+/// fail may fail differently when longer (its largest lateral acceleration grows).
+#[must_use]
+pub fn sis_record_suffices(m: &SlowlyIncreasingSteer, samples: &[Sample]) -> bool {
+    sis_metrics(m, samples).is_ok()
+}
+
+/// Whether `samples`, the record of the sine-with-dwell run `run` of `m` from its start,
+/// possibly stopped before the end of the run, gives the metrics any longer record of the
+/// same run gives ([`sine_dwell_metrics`]): it does when it extends past 1.75 s after COS
+/// and past 1.07 s after BOS (the instants interpolated) and holds the yaw-rate peak after
+/// the steering changes sign (a local maximum is found from its neighbours, all inside the
+/// record). Without that peak the metrics take the largest yaw rate of the whole record
+/// instead (a spin), which a longer record may change.
+#[must_use]
+pub fn dwell_record_suffices(m: &SineWithDwell, run: &DwellRun, samples: &[Sample]) -> bool {
+    let Some(last) = samples.last() else {
+        return false;
+    };
+    let end = last.observation.time_s;
+    if !(end > m.cos_s() + 1.75 && end > m.bos_s(run) + 1.07) || dwell_run(m, run, samples).is_err()
+    {
+        return false;
+    }
+    second_lobe(m, run, samples).1.is_some()
+}
+
+/// The yaw rate of a run against the first steer's direction (its second-lobe peak is
+/// positive), rad/s, and that peak (module doc): the first local maximum above zero after the
+/// steering changes sign, half a period after the start (time s, value rad/s).
+fn second_lobe(
+    m: &SineWithDwell,
+    run: &DwellRun,
+    samples: &[Sample],
+) -> (Vec<f64>, Option<(f64, f64)>) {
+    let dir = if run.left_first { 1.0 } else { -1.0 };
+    let r_against: Vec<f64> = channel(samples, |s| -dir * s.observation.yaw_rate_rad_per_s);
+    let sign_change = m.start_s + 0.5 / m.freq_hz;
+    let peak = first_peak(&times(samples), &r_against, 0.0, sign_change);
+    (r_against, peak)
+}
+
 /// One sine-with-dwell run's metrics.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DwellMetrics {
@@ -176,14 +224,12 @@ fn dwell_run(
         });
     }
     let dir = if run.left_first { 1.0 } else { -1.0 };
-    // Yaw rate against the first steer's direction: its second-lobe peak is positive.
-    let r_against: Vec<f64> = channel(samples, |s| -dir * s.observation.yaw_rate_rad_per_s);
-    let sign_change = m.start_s + 0.5 / m.freq_hz;
+    let (r_against, first) = second_lobe(m, run, samples);
     // A car that spins has no peak: its yaw rate grows to the end of the record. Its largest
     // yaw rate against the first steer then stands for the peak, so the ratios come out near
     // or above 1 and the run fails, as the standard means a spin to fail.
     let largest = r_against.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let peak = match first_peak(&t, &r_against, 0.0, sign_change) {
+    let peak = match first {
         Some((_, p)) => p,
         None if largest > 0.0 => largest,
         None => {

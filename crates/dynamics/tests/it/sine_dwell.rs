@@ -1,10 +1,12 @@
 //! Sine with dwell: the series of amplitudes against FMVSS 126 S7.9.4 written out by hand,
-//! and the metrics on a synthetic history with hand-computed values.
+//! the metrics on a synthetic history with hand-computed values, and records cut to what the
+//! metrics read.
 
 use kandc_dynamics::manoeuvre::sine_dwell::BOS_ANGLE_RAD;
 use kandc_dynamics::manoeuvre::{SineWithDwell, SlowlyIncreasingSteer};
+use kandc_dynamics::metrics::sine_dwell::{dwell_record_suffices, sis_record_suffices};
 use kandc_dynamics::metrics::{sine_dwell_metrics, sis_metrics};
-use kandc_dynamics::{Observation, Sample};
+use kandc_dynamics::{Observation, Sample, VehicleInfo};
 
 #[test]
 fn the_series_steps_by_half_a_to_the_standards_last_amplitude() {
@@ -214,4 +216,145 @@ fn reference_angle_allows_for_offsets_and_ignores_what_follows_the_limit() {
         })
         .collect();
     assert!(sis_metrics(&m, &low).is_err());
+}
+
+/// The synthetic slowly increasing steer of
+/// [`reference_angle_allows_for_offsets_and_ignores_what_follows_the_limit`] without the
+/// offsets: a_y = 0.08 m/s^2 per deg of steering-wheel angle, the wheel turning at 13.5 deg/s
+/// from 0.5 s, sampled every 1 ms up to `end_s`.
+fn sis_history(m: &SlowlyIncreasingSteer, end_s: f64) -> Vec<Sample> {
+    let rate_deg = m.rate_rad_per_s.to_degrees();
+    (0..=30_000)
+        .map(|k| f64::from(k) * 1e-3)
+        .take_while(|&t| t <= end_s + 1e-12)
+        .map(|t| {
+            let turn = rate_deg * (t - m.start_s).max(0.0);
+            Sample {
+                observation: Observation {
+                    time_s: t,
+                    lat_acc_m_per_s2: 0.08 * turn,
+                    steering_wheel_rad: turn.to_radians(),
+                    ..Observation::default()
+                },
+                ..Sample::default()
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn a_slowly_increasing_steer_stopped_past_the_fit_range_gives_the_whole_runs_a() {
+    // a_y = 0.08 deg^-1 delta reaches the fit range's top, 0.375 g = 3.677 m/s^2, at
+    // delta = 45.97 deg, 0.5 + 45.97 / 13.5 = 3.905 s. A record stopped at 4 s holds the
+    // whole rise and gives A = 0.3 g / 0.08 = 36.775 deg, as the whole 20.5 s record does; one
+    // stopped at 3.5 s (0.3 g passed, 0.375 g not) does not suffice.
+    let m = SlowlyIncreasingSteer::default();
+    let want = 0.3 * 9.806_65 / 0.08;
+    let whole = sis_history(&m, m.start_s + m.max_angle_rad / m.rate_rad_per_s);
+    let short = sis_history(&m, 4.0);
+    assert!(sis_record_suffices(&m, &short));
+    let a = sis_metrics(&m, &short).unwrap();
+    assert!((a.reference_amplitude_deg - want).abs() < 1e-6);
+    assert_eq!(a, sis_metrics(&m, &whole).unwrap());
+    assert!(!sis_record_suffices(&m, &sis_history(&m, 3.5)));
+}
+
+#[test]
+fn the_slowly_increasing_steers_cut_allows_half_as_much_again_as_the_linear_cars_angle() {
+    // The linear car: delta_sw = i_s (L / u^2 + K) a_y. At 80 km/h (u = 22.222 m/s) with
+    // L = 2.7 m, i_s = 16, K = 0.002 rad/(m/s^2) and a_y = 0.375 g = 3.67749 m/s^2:
+    // L / u^2 = 2.7 / 493.827 = 5.4675e-3, so delta_sw = 16 * 7.4675e-3 * 3.67749
+    // = 0.439388 rad. 1.5 times that at 13.5 deg/s = 0.235619 rad/s takes 2.79723 s: the
+    // cut ends at 0.5 + 2.79723 + 0.5 = 3.79723 s. A car as steep as that needs the whole
+    // ramp.
+    let m = SlowlyIncreasingSteer::default();
+    let mut v = VehicleInfo {
+        wheelbase_m: 2.7,
+        steering_ratio: 16.0,
+        mass_kg: 1500.0,
+        wheel_radius_m: 0.3,
+        drive_share: [0.5, 0.5, 0.0, 0.0],
+        body_width_m: 1.8,
+        body_length_m: 4.7,
+        cg_to_front_m: 2.1,
+        max_steering_wheel_rad: 540_f64.to_radians(),
+        understeer_rad_per_m_s2: 0.002,
+    };
+    let want = 0.5 + 1.5 * 0.439_388 / 0.235_619 + 0.5;
+    assert!(
+        (m.metrics_duration_s(&v) - want).abs() < 1e-4,
+        "{}",
+        m.metrics_duration_s(&v)
+    );
+    v.understeer_rad_per_m_s2 = 1.0;
+    assert!((m.metrics_duration_s(&v) - 20.5).abs() < 1e-12);
+}
+
+#[test]
+fn a_sine_with_dwell_record_stopped_past_its_last_instant_gives_the_whole_runs_metrics() {
+    // COS = 0.5 + 1 / 0.7 + 0.5 = 2.428571 s; the ratios read COS + 1.75 = 4.178571 s, the
+    // displacement BOS + 1.07 (about 1.6 s): the cut ends 0.05 s past COS + 1.75, at
+    // 4.228571 s. The yaw rate of `ratios_and_displacement_on_a_synthetic_history` (its
+    // peak in the second lobe at 1.89 s) cut there gives the whole record's metrics; cut at
+    // COS + 1.7 it does not cover the ratios' instant, and mirrored (no peak against the
+    // first steer) no record suffices.
+    let m = SineWithDwell {
+        reference_amplitude_rad: 40_f64.to_radians(),
+        ..SineWithDwell::default()
+    };
+    let run = m.series()[0];
+    let cos = 0.5 + 1.0 / 0.7 + 0.5;
+    assert!((m.metrics_duration_s(&run) - (cos + 1.75 + 0.05)).abs() < 1e-12);
+    let f = m.freq_hz;
+    let (ta, tb) = (m.start_s + 0.6 / f, cos);
+    let history = |end_s: f64, sign: f64| -> Vec<Sample> {
+        (0..=30_000)
+            .map(|k| f64::from(k) * 1e-3)
+            .take_while(|&t| t <= end_s + 1e-12)
+            .map(|t| {
+                let r = if t >= ta && t < tb {
+                    -0.5 * (std::f64::consts::PI * (t - ta) / (tb - ta)).sin()
+                } else if t >= tb {
+                    -0.2 * (-(t - cos) / 0.5).exp()
+                } else {
+                    0.0
+                };
+                Sample {
+                    observation: Observation {
+                        time_s: t,
+                        yaw_rate_rad_per_s: sign * r,
+                        ..Observation::default()
+                    },
+                    ..Sample::default()
+                }
+            })
+            .collect()
+    };
+    let short = history(m.metrics_duration_s(&run), 1.0);
+    assert!(dwell_record_suffices(&m, &run, &short));
+    // Each run of the series its record (the right-first runs the mirror image), whole and
+    // cut.
+    let records = |cut: bool| -> Vec<Vec<Sample>> {
+        m.series()
+            .iter()
+            .map(|r| {
+                let end = if cut {
+                    m.metrics_duration_s(r)
+                } else {
+                    cos + m.after_cos_s
+                };
+                history(end, if r.left_first { 1.0 } else { -1.0 })
+            })
+            .collect()
+    };
+    let whole = sine_dwell_metrics(&m, &records(false)).unwrap();
+    let cut = sine_dwell_metrics(&m, &records(true)).unwrap();
+    assert_eq!(cut, whole);
+    assert!((cut.runs[0].yaw_rate_ratio_1p75s - 0.4 * (-3.5_f64).exp()).abs() < 1e-5);
+    assert!(!dwell_record_suffices(&m, &run, &history(cos + 1.7, 1.0)));
+    assert!(!dwell_record_suffices(
+        &m,
+        &run,
+        &history(cos + m.after_cos_s, -1.0)
+    ));
 }
