@@ -3,9 +3,9 @@
 //! the same with the exact compliance; and the set of the five standard manoeuvres (step,
 //! swept sine, constant radius, lane change, slowly increasing steer with the sine-with-dwell
 //! series) on one vehicle, with the study's settings
-//! (`kandc_study::full_vehicle_set::FullVehicleSettings::study`): the manoeuvres one after
-//! another, the runs of each (the sine-with-dwell series) in parallel on rayon's pool
-//! (`RAYON_NUM_THREADS=1` for one thread).
+//! (`kandc_study::full_vehicle_set::FullVehicleSettings::study`): the manoeuvres and the
+//! series' runs concurrently on rayon's pool, each run only as long as its metrics read
+//! (`kandc_study::full_vehicle::FullVehicle::metrics`; `RAYON_NUM_THREADS=1` for one thread).
 
 use std::hint::black_box;
 

@@ -249,6 +249,34 @@ impl FullVehicle {
         })
     }
 
+    /// The metrics of `m`, as [`Self::run`] reads them, without keeping the histories: each
+    /// run is simulated only as far as its metrics read
+    /// ([`Manoeuvre::metrics_runs`]), and again whole where that record does not give the
+    /// whole run's metrics ([`Manoeuvre::record_suffices`]). The records that suffice are the
+    /// starts of the whole runs' records, bit for bit (the same steps in the same order), so
+    /// the metrics are those of [`Self::run`]; a run that diverges or fails after the last
+    /// instant its metrics read is not simulated that far, and its metrics stand. The runs are
+    /// simulated in parallel, each alone, and read in the manoeuvre's order (of several
+    /// failed runs the first is reported).
+    pub fn metrics(&self, m: &Manoeuvre) -> Result<Metrics, StudyError> {
+        let to_err = |e| StudyError::manoeuvre(m.name(), e);
+        let short = m.metrics_runs(&self.info).map_err(to_err)?;
+        let results: Vec<Result<Vec<Sample>, StudyError>> = short
+            .into_par_iter()
+            .enumerate()
+            .map(|(i, run)| {
+                let h = self.simulate_run(m, run, None)?;
+                if m.record_suffices(i, &h) {
+                    return Ok(h);
+                }
+                let whole = m.runs(&self.info).map_err(to_err)?.swap_remove(i);
+                self.simulate_run(m, whole, None)
+            })
+            .collect();
+        let histories = results.into_iter().collect::<Result<Vec<_>, _>>()?;
+        m.metrics(&self.info, &histories).map_err(to_err)
+    }
+
     /// One run of `m` from straight running at its initial speed, `progress` told the
     /// fraction of the run done.
     fn simulate_run(
@@ -288,13 +316,7 @@ impl FullVehicle {
             &Manoeuvre::SlowlyIncreasingSteer(*sis),
             Some(&mut first_half),
         )?;
-        let Metrics::SlowlyIncreasingSteer(s) = &first.metrics else {
-            unreachable!("a slowly increasing steer gives its own metrics")
-        };
-        let dwell = SineWithDwell {
-            reference_amplitude_rad: s.reference_amplitude_deg.to_radians(),
-            ..*m
-        };
+        let dwell = with_reference(&first.metrics, m);
         let mut second_half = |f: f64| {
             if let Some(p) = progress.as_deref_mut() {
                 p(0.5 + 0.5 * f);
@@ -302,6 +324,32 @@ impl FullVehicle {
         };
         let second = self.run(&Manoeuvre::SineDwell(dwell), Some(&mut second_half))?;
         Ok([first, second])
+    }
+
+    /// The metrics of the slowly increasing steer `sis` and of the sine with dwell `m` with
+    /// its reference angle `A` from it, as [`Self::run_sine_dwell`] gives them, without the
+    /// histories ([`Self::metrics`]).
+    pub fn sine_dwell_metrics(
+        &self,
+        sis: &SlowlyIncreasingSteer,
+        m: &SineWithDwell,
+    ) -> Result<[Metrics; 2], StudyError> {
+        let first = self.metrics(&Manoeuvre::SlowlyIncreasingSteer(*sis))?;
+        let dwell = with_reference(&first, m);
+        let second = self.metrics(&Manoeuvre::SineDwell(dwell))?;
+        Ok([first, second])
+    }
+}
+
+/// The sine with dwell `m` with its reference angle `A` from the slowly increasing steer's
+/// metrics `sis`.
+fn with_reference(sis: &Metrics, m: &SineWithDwell) -> SineWithDwell {
+    let Metrics::SlowlyIncreasingSteer(s) = sis else {
+        unreachable!("a slowly increasing steer gives its own metrics")
+    };
+    SineWithDwell {
+        reference_amplitude_rad: s.reference_amplitude_deg.to_radians(),
+        ..*m
     }
 }
 

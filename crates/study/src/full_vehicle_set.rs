@@ -156,7 +156,19 @@ fn outcome<T>(r: Result<T, crate::StudyError>, f: impl FnOnce(T) -> Metrics) -> 
 
 /// One manoeuvre on `car`: its metrics, or its failure.
 fn run_one(car: &FullVehicle, m: &Manoeuvre) -> Outcome {
-    outcome(car.run(m, None), |r| r.metrics)
+    outcome(car.metrics(m), |m| m)
+}
+
+/// The slowly increasing steer and the sine with dwell it sets `A` of, on `car`: both
+/// outcomes, each the same failure when either fails.
+fn run_sine_dwell(car: &FullVehicle, s: &FullVehicleSettings) -> (Outcome, Outcome) {
+    match car.sine_dwell_metrics(&s.slowly_increasing_steer, &s.sine_dwell) {
+        Ok([a, b]) => (Outcome::Done(a), Outcome::Done(b)),
+        Err(e) => {
+            let o = Outcome::Failed(error_message(&e));
+            (o.clone(), o)
+        }
+    }
 }
 
 /// The set's constant radius and lane change on one car as the full-vehicle constraint check
@@ -251,44 +263,68 @@ pub fn run_car(r: &ResolvedVehicle, s: &FullVehicleSettings, done: &CheckedRuns)
     }
 }
 
-/// Every manoeuvre of `s` on the built vehicle `car`, one after another.
+/// Every manoeuvre of `s` on the built vehicle `car` ([`run_car_reusing`]).
 #[must_use]
 pub fn run_car_with(car: &FullVehicle, s: &FullVehicleSettings) -> CarResults {
     run_car_reusing(car, s, &CheckedRuns::default())
 }
 
-/// Every manoeuvre of `s` on the built vehicle `car`, one after another, except those whose
-/// outcome `done` holds for the same definition (module doc, "Runs made once").
+/// Every manoeuvre of `s` on the built vehicle `car`, except those whose outcome `done`
+/// holds for the same definition (module doc, "Runs made once").
+///
+/// The manoeuvres are independent but for the sine with dwell, which needs the slowly
+/// increasing steer's `A`, and run concurrently on rayon's pool: that chain first (the
+/// longest, most of the set's simulated time in its series of short runs), beside it the
+/// constant radius, the swept sine, the lane change and the step, longest first, so that
+/// the series' runs fill the threads around the single long runs. Each run is simulated
+/// alone ([`FullVehicle::metrics`]), so the outcomes are the same at any thread count.
 #[must_use]
 pub fn run_car_reusing(
     car: &FullVehicle,
     s: &FullVehicleSettings,
     done: &CheckedRuns,
 ) -> CarResults {
-    let (sis, dwell) = match car.run_sine_dwell(&s.slowly_increasing_steer, &s.sine_dwell, None) {
-        Ok([a, b]) => (Outcome::Done(a.metrics), Outcome::Done(b.metrics)),
-        Err(e) => {
-            let o = outcome::<()>(Err(e), |()| unreachable!("an error"));
-            (o.clone(), o)
-        }
-    };
+    let ((slowly_increasing_steer, sine_dwell), (constant_radius, (sweep, (lane_change, step)))) =
+        rayon::join(
+            || run_sine_dwell(car, s),
+            || {
+                rayon::join(
+                    || {
+                        reuse_or_run(
+                            car,
+                            done.constant_radius.as_ref(),
+                            &s.constant_radius,
+                            Manoeuvre::ConstantRadius,
+                        )
+                    },
+                    || {
+                        rayon::join(
+                            || run_one(car, &Manoeuvre::Sweep(s.sweep)),
+                            || {
+                                rayon::join(
+                                    || {
+                                        reuse_or_run(
+                                            car,
+                                            done.lane_change.as_ref(),
+                                            &s.lane_change,
+                                            Manoeuvre::LaneChange,
+                                        )
+                                    },
+                                    || run_one(car, &Manoeuvre::Step(s.step)),
+                                )
+                            },
+                        )
+                    },
+                )
+            },
+        );
     CarResults {
-        step: run_one(car, &Manoeuvre::Step(s.step)),
-        sweep: run_one(car, &Manoeuvre::Sweep(s.sweep)),
-        constant_radius: reuse_or_run(
-            car,
-            done.constant_radius.as_ref(),
-            &s.constant_radius,
-            Manoeuvre::ConstantRadius,
-        ),
-        lane_change: reuse_or_run(
-            car,
-            done.lane_change.as_ref(),
-            &s.lane_change,
-            Manoeuvre::LaneChange,
-        ),
-        slowly_increasing_steer: sis,
-        sine_dwell: dwell,
+        step,
+        sweep,
+        constant_radius,
+        lane_change,
+        slowly_increasing_steer,
+        sine_dwell,
     }
 }
 

@@ -9,6 +9,7 @@ mod fig11_19;
 mod fig20_21;
 mod fig_full_vehicle;
 mod fig_tyre;
+mod full_vehicle_set;
 mod fv_constraints;
 mod reference_vehicles;
 mod registry;
