@@ -76,6 +76,9 @@ pub const REFERENCE_STEP_M: f64 = 0.25;
 pub const PLAN_MARGIN_M: f64 = 0.05;
 /// Grid of the planner's step windows, m.
 pub const PLAN_GRID_M: f64 = 0.5;
+/// How many of the latest failing (station, cone) pairs the planner tries first on the
+/// next window (on the reference saloon's track, 94 % of the windows fail at one of four).
+pub const HINTS_KEPT: usize = 4;
 /// Peak of the quintic smooth step's second derivative in `s`, `10 / sqrt 3` (at
 /// `s = (3 -/+ sqrt 3) / 6`).
 pub const STEP_PEAK_CURVATURE: f64 = 5.773_502_691_896_258;
@@ -290,27 +293,42 @@ impl Track {
     /// the clearance at every sample from every cone within a body length is at least
     /// `margin`.
     ///
-    /// The answer is known at the first pair closer than `margin`, and most windows of the
-    /// planner's grid fail where the window before them failed (the same cone, the same
-    /// station): `hint` holds that pair, `(x, cone index)`, and is tried first, at the
-    /// window's sample nearest that `x`, then every pair in order; a failure found sets it.
-    /// The pairs tried are those of the scan, so the answer is the scan's.
+    /// The answer is known at the first (station, cone) pair closer than `margin`, and most
+    /// windows of the planner's grid fail where one of the windows just before them failed
+    /// (the same cone, the same station): `hints` holds the latest [`HINTS_KEPT`] failing
+    /// pairs, `(x, cone index)`, most recent first. They are tried first, each at this
+    /// window's station nearest its `x`, then every pair in order; a failure moves its pair
+    /// to the front. Every pair tried is one of the scan's, so the answer is the scan's.
     fn step_clears(
         &self,
         body: &Body,
         from: (f64, f64),
         to: (f64, f64),
         margin: f64,
-        hint: &mut Option<(f64, usize)>,
+        hints: &mut Vec<(f64, usize)>,
     ) -> bool {
         let ((xa, ya), (xb, yb)) = (from, to);
         let (d, h) = (xb - xa, yb - ya);
-        let mut xs = Vec::new();
+        // Bounded: a few hundred stations.
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let n = ((d + 2.0 * body.length_m) / REFERENCE_STEP_M).max(0.0) as usize + 2;
+        let mut xs = Vec::with_capacity(n);
         let mut x = xa - body.length_m;
         while x <= xb + body.length_m {
             xs.push(x);
             x += REFERENCE_STEP_M;
         }
+        if xs.is_empty() {
+            return true;
+        }
+        // The station nearest x (the stations' spacing is REFERENCE_STEP_M to rounding).
+        let station = |x: f64| {
+            let k = ((x - xs[0]) / REFERENCE_STEP_M).round().max(0.0);
+            // Bounded: a station of the few hundred of one step.
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let k = k as usize;
+            k.min(xs.len() - 1)
+        };
         // The centre of mass's y and heading at station x.
         let pose = |x: f64| {
             let (f, df) = smooth_step((x - xa) / d);
@@ -320,19 +338,22 @@ impl Track {
             (c.x_m - x).abs() <= body.length_m + c.radius_m
                 && body.distance_m(x, y, yaw, c.x_m, c.y_m) - c.radius_m < margin
         };
-        if let Some((hx, hc)) = *hint
-            && let Some(&x) = xs
-                .iter()
-                .min_by(|p, q| (*p - hx).abs().total_cmp(&(*q - hx).abs()))
-            && fails(x, pose(x), &self.cones[hc])
-        {
-            *hint = Some((x, hc));
-            return false;
+        for k in 0..hints.len() {
+            let (hx, hc) = hints[k];
+            if let Some(&x) = xs.get(station(hx))
+                && fails(x, pose(x), &self.cones[hc])
+            {
+                hints[..=k].rotate_right(1);
+                return false;
+            }
         }
         for &x in &xs {
             let p = pose(x);
             if let Some(i) = self.cones.iter().position(|c| fails(x, p, c)) {
-                *hint = Some((x, i));
+                if hints.len() == HINTS_KEPT {
+                    hints.pop();
+                }
+                hints.insert(0, (x, i));
                 return false;
             }
         }
@@ -360,10 +381,10 @@ impl Track {
         // Longest first: the first that clears has the least peak curvature; ties keep the
         // grid's order (deterministic).
         windows.sort_by(|p, q| (q.1 - q.0).total_cmp(&(p.1 - p.0)));
-        let mut hint = None;
+        let mut hints = Vec::with_capacity(HINTS_KEPT);
         windows
             .into_iter()
-            .find(|&(xa, xb)| self.step_clears(body, (xa, ya), (xb, yb), margin, &mut hint))
+            .find(|&(xa, xb)| self.step_clears(body, (xa, ya), (xb, yb), margin, &mut hints))
             .map(|(xa, xb)| {
                 let d = xb - xa;
                 ((xa, xb), STEP_PEAK_CURVATURE * (yb - ya).abs() / (d * d))
