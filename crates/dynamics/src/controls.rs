@@ -58,6 +58,14 @@ pub struct Observation {
 pub trait Driver {
     /// The controls from this sample on.
     fn controls(&mut self, observation: &Observation) -> Controls;
+
+    /// Whether the run is over at the sample just observed: the manoeuvre has recorded all
+    /// that its metrics read (the constant-radius run a while past its limit). The run then
+    /// ends with that sample, before its duration. `false` by default: the run lasts its
+    /// duration.
+    fn finished(&self) -> bool {
+        false
+    }
 }
 
 /// One recorded instant of a run: what the history CSV and the metrics read. SI units.

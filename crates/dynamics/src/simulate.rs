@@ -275,7 +275,8 @@ fn sample(state: &State, e: &Evaluated, obs: Observation) -> Sample {
 }
 
 /// Run `model` from `initial` under `driver` for `options.duration_s`: one [`Sample`] at the
-/// start and one after every control period.
+/// start and one after every control period, until the end or until the driver says the run
+/// is over ([`Driver::finished`]).
 pub fn simulate(
     model: &VehicleModel,
     initial: &State,
@@ -328,7 +329,7 @@ pub fn simulate_with(
         if let Some(f) = on_state.as_deref_mut() {
             f(t, &state);
         }
-        if k == n_periods {
+        if k == n_periods || driver.finished() {
             break;
         }
         if !controls.steering_wheel_rad.is_finite()

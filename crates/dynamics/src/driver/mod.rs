@@ -51,4 +51,11 @@ impl Driver for ManoeuvreDriver {
             Self::PathFollower(d) => d.controls(o),
         }
     }
+
+    fn finished(&self) -> bool {
+        match self {
+            Self::OpenLoop(_) => false,
+            Self::PathFollower(d) => d.finished(),
+        }
+    }
 }

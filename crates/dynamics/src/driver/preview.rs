@@ -178,6 +178,31 @@ pub enum Release {
     },
 }
 
+/// Whether a path follower has lost its path: the cross-track error `cross_track_m` (m)
+/// beyond `max_error_m` in magnitude, or the steering-wheel angle reached `steering_wheel_rad`
+/// (rad) at the lock `lock_rad` (ISO 4138's run to the limit: the car cannot hold the path
+/// any more). The constant-radius metrics end their record here, and the driver that ends
+/// the run after the limit ([`PathFollower::ending_after_limit`]) asks the same.
+#[must_use]
+pub fn path_lost(
+    cross_track_m: f64,
+    steering_wheel_rad: f64,
+    max_error_m: f64,
+    lock_rad: f64,
+) -> bool {
+    cross_track_m.abs() > max_error_m || steering_wheel_rad.abs() >= lock_rad
+}
+
+/// When a path follower ends its run: `linger_s` after the first sample (past the run's
+/// first) at which the path is lost ([`path_lost`] with the error bound `max_error_m`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Ending {
+    max_error_m: f64,
+    linger_s: f64,
+    /// Time of the first sample at which the path was lost, s.
+    lost_at_s: Option<f64>,
+}
+
 /// The driver's arms between the steering law and the steering wheel (module doc, step 6).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Neuromuscular {
@@ -229,6 +254,7 @@ pub struct PathFollower {
     arms: Option<Neuromuscular>,
     /// The steering-wheel angle last commanded, rad.
     last_sw_rad: f64,
+    ending: Option<Ending>,
 }
 
 impl PathFollower {
@@ -255,7 +281,22 @@ impl PathFollower {
             last_time_s: None,
             arms: None,
             last_sw_rad: 0.0,
+            ending: None,
         }
+    }
+
+    /// The same driver ending its run `linger_s` (s) after the first sample, past the first,
+    /// at which the path is lost ([`path_lost`] with `max_error_m`, m, and the observed
+    /// steering-wheel angle against the lock): the records of the constant-radius run end
+    /// there, and what follows the limit (the car running wide or spinning) is not needed.
+    #[must_use]
+    pub fn ending_after_limit(mut self, max_error_m: f64, linger_s: f64) -> Self {
+        self.ending = Some(Ending {
+            max_error_m,
+            linger_s,
+            lost_at_s: None,
+        });
+        self
     }
 
     /// The same driver steering through `arms` (module doc, step 6).
@@ -287,6 +328,18 @@ impl Driver for PathFollower {
         let l2 = (ax * ax + ay * ay).max(f64::MIN_POSITIVE);
         let kappa = 2.0 * ay / l2;
         let e = self.path.cross_track_m(pose.x_m, pose.y_m);
+        if let Some(end) = self.ending.as_mut()
+            && end.lost_at_s.is_none()
+            && o.time_s > origin.time_s
+            && path_lost(
+                e,
+                o.steering_wheel_rad,
+                end.max_error_m,
+                self.vehicle.max_steering_wheel_rad,
+            )
+        {
+            end.lost_at_s = Some(o.time_s);
+        }
         self.integral_rad = (self.integral_rad + self.gains.integral_rad_per_m_s * e * dt)
             .clamp(-INTEGRAL_LIMIT_RAD, INTEGRAL_LIMIT_RAD);
         let u = o.speed_m_per_s;
@@ -317,5 +370,19 @@ impl Driver for PathFollower {
         }
         let f = self.speed.force_n(o.time_s, o.speed_m_per_s);
         self.speed.controls(f, sw)
+    }
+
+    fn finished(&self) -> bool {
+        match (self.ending, self.last_time_s) {
+            (
+                Some(Ending {
+                    linger_s,
+                    lost_at_s: Some(t0),
+                    ..
+                }),
+                Some(t),
+            ) => t - t0 >= linger_s,
+            _ => false,
+        }
     }
 }

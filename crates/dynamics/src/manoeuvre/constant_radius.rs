@@ -8,7 +8,8 @@
 //! longitudinal inertia force is 1 % of the weight, the speed changes by 1 % in 2-3 s at
 //! 80 km/h, so each instant is close to a steady state). The driver releases the throttle
 //! when the cross-track error exceeds `limit_path_error_m` or the steering reaches the lock:
-//! that is the limit. The run ends at the speed giving `max_lat_acc_g` on the circle.
+//! that is the limit. The run ends [`AFTER_LIMIT_S`] after the limit, or at the speed giving
+//! `max_lat_acc_g` on the circle if the car holds the path that far.
 
 use serde::{Deserialize, Serialize};
 
@@ -20,6 +21,11 @@ use crate::driver::{
     SpeedPlan,
 };
 use kandc_handling3dof::params::GRAVITY_M_PER_S2;
+
+/// How long the run goes on after the limit, s: the metrics read the record up to the limit
+/// only; the history shows what the car does there (running wide, or spinning) without
+/// simulating the rest of the ramp.
+pub const AFTER_LIMIT_S: f64 = 2.0;
 
 /// The constant-radius test (module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -138,16 +144,19 @@ impl ConstantRadius {
         Run {
             initial_speed_m_per_s: self.initial_speed_m_per_s,
             duration_s: self.duration_s(),
-            driver: ManoeuvreDriver::PathFollower(PathFollower::new(
-                self.path(),
-                self.driver,
-                *v,
-                speed,
-                Release::PathLost {
-                    max_error_m: self.limit_path_error_m,
-                },
-                0.0,
-            )),
+            driver: ManoeuvreDriver::PathFollower(
+                PathFollower::new(
+                    self.path(),
+                    self.driver,
+                    *v,
+                    speed,
+                    Release::PathLost {
+                        max_error_m: self.limit_path_error_m,
+                    },
+                    0.0,
+                )
+                .ending_after_limit(self.limit_path_error_m, AFTER_LIMIT_S),
+            ),
         }
     }
 }

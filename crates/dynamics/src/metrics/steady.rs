@@ -77,8 +77,12 @@ pub fn constant_radius_metrics(
         let p = Pose::relative(&origin, &s.observation);
         let e = path.cross_track_m(p.x_m, p.y_m);
         if s.observation.time_s > t[0]
-            && (e.abs() > m.limit_path_error_m
-                || s.observation.steering_wheel_rad.abs() >= v.max_steering_wheel_rad)
+            && crate::driver::preview::path_lost(
+                e,
+                s.observation.steering_wheel_rad,
+                m.limit_path_error_m,
+                v.max_steering_wheel_rad,
+            )
         {
             limit = Some(s.observation.time_s);
             break;
