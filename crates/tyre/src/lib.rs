@@ -108,6 +108,7 @@ mod planar;
 mod relaxation;
 mod steady;
 mod stiffness;
+mod trig;
 pub mod tir;
 mod units;
 

@@ -6,17 +6,14 @@
 
 use crate::error::Error;
 use crate::params::Pac2002;
+use std::f64::consts::FRAC_2_PI;
+
 use crate::steady::{Clamped, SlipInput, guard, sgn};
+use crate::trig::{atan, atan_n, sin_cos, sin_cos_n};
 
 /// `cos(arctan x) = 1/√(1 + x²)`, exactly, without the two transcendental calls.
 fn cos_atan(x: f64) -> f64 {
     1.0 / (1.0 + x * x).sqrt()
-}
-
-/// The Magic Formula's inner argument `C arctan{B x − E (B x − arctan B x)}`.
-fn mf_arg(b: f64, c: f64, e: f64, x: f64) -> f64 {
-    let bx = b * x;
-    c * (bx - e * (bx - bx.atan())).atan()
 }
 
 /// Combined-slip `Fx`, `Fy`, `Mz` of the ground on the tyre at the contact centre, TYDEX W
@@ -65,6 +62,13 @@ impl Pac2002 {
     }
 
     /// The equations at an input already checked and clamped, `Fz > 0`.
+    ///
+    /// Nearly all of the time is the Magic Formulas' arctangents, sines and cosines, and the
+    /// eight Magic Formulas of `Fx`, `Fy`, `Mz` (`Fx0`, `Fy0`, `Gxα` and its `Gxα0`, `Gyκ`
+    /// and its `Gyκ0`, the trail, `SVyκ`) are independent of one another. So the equations
+    /// are written in stages: every coefficient first, then the inner arctangents of all of
+    /// them at once, then the outer arctangents, then the sines and cosines
+    /// ([`crate::trig`]), so that the processor overlaps the chains instead of waiting on each.
     #[allow(clippy::too_many_lines)] // Reason: one equation per line, in the book's order.
     pub(crate) fn planar(&self, i: &SlipInput) -> Planar {
         let p = &self.coefficients;
@@ -75,11 +79,9 @@ impl Pac2002 {
         // (4.E1) scaled nominal load, (4.E2a) normalised load change.
         let fz0p = p.lfzo * fz0;
         let dfz = (fz - fz0p) / fz0p;
-        // (4.E3) α* = tan α (sgn Vcx = +1), (4.E4) γ* = sin γ, (4.E6) cos'α = Vcx/Vc = cos α,
-        // which is cos(arctan α*) = 1/√(1 + α*²) on |α| < π/2 (one call instead of sin_cos).
-        let alpha = i.slip_angle_rad.tan();
-        let cos_a = cos_atan(alpha);
-        let gamma = i.camber_rad.sin();
+        // (4.E3) α* = tan α (sgn Vcx = +1), (4.E4) γ* = sin γ, (4.E6) cos'α = Vcx/Vc = cos α.
+        let ([sin_a, gamma], [cos_a, _]) = sin_cos_n([i.slip_angle_rad, i.camber_rad]);
+        let alpha = sin_a / cos_a;
 
         // Longitudinal force, pure slip (4.E9)-(4.E18); PAC2002: γx = γ* λγx in (4.E13).
         let gx = gamma * p.lgax;
@@ -93,13 +95,10 @@ impl Pac2002 {
         let kxk = fz * (p.pkx1 + p.pkx2 * dfz) * (p.pkx3 * dfz).exp() * p.lkx; // (4.E15)
         let bx = kxk / guard(cx * dx); // (4.E16)
         let svx = fz * (p.pvx1 + p.pvx2 * dfz) * p.lvx * p.lmux; // (4.E18)
-        let fx0 = dx * mf_arg(bx, cx, ex, kx).sin() + svx; // (4.E9)
 
         // Lateral force, pure slip (4.E19)-(4.E29); PAC2002: γy = γ* λγy.
         let gy = gamma * p.lgay;
         let lat = self.lateral_pure(fz, dfz, alpha, gy);
-        let (kya, shy, svy, cy, muy, by, fy0) =
-            (lat.kya, lat.shy, lat.svy, lat.cy, lat.muy, lat.by, lat.fy0);
 
         // Longitudinal force, combined slip (4.E50)-(4.E57); PAC2002 has no rBx3 in (4.E54).
         let bxa = p.rbx1 * cos_atan(p.rbx2 * kappa) * p.lxal; // (4.E54)
@@ -107,13 +106,6 @@ impl Pac2002 {
         let exa = (p.rex1 + p.rex2 * dfz).min(1.0); // (4.E56), Exα ≤ 1
         let shxa = p.rhx1; // (4.E57)
         let alpha_s = alpha + shxa; // (4.E53)
-        let gxa = if bxa == 0.0 {
-            1.0 // (4.E51)-(4.E52) with Bxα = 0: cos 0 / cos 0
-        } else {
-            let gxa0 = mf_arg(bxa, cxa, exa, shxa).cos(); // (4.E52)
-            mf_arg(bxa, cxa, exa, alpha_s).cos() / gxa0 // (4.E51)
-        };
-        let fx = gxa * fx0; // (4.E50)
 
         // Lateral force, combined slip (4.E58)-(4.E67); PAC2002 has no rBy4 in (4.E62).
         let byk = p.rby1 * cos_atan(p.rby2 * (alpha - p.rby3)) * p.lyka; // (4.E62)
@@ -121,27 +113,14 @@ impl Pac2002 {
         let eyk = (p.rey1 + p.rey2 * dfz).min(1.0); // (4.E64), Eyκ ≤ 1
         let shyk = p.rhy1 + p.rhy2 * dfz; // (4.E65)
         let kappa_s = kappa + shyk; // (4.E61)
-        let gyk = if byk == 0.0 {
-            1.0 // (4.E59)-(4.E60) with Byκ = 0: cos 0 / cos 0
-        } else {
-            let gyk0 = mf_arg(byk, cyk, eyk, shyk).cos(); // (4.E60)
-            mf_arg(byk, cyk, eyk, kappa_s).cos() / gyk0 // (4.E59)
-        };
-        let dvyk = muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * cos_atan(p.rvy4 * alpha); // (4.E67)
-        let svyk = if dvyk == 0.0 {
-            0.0
-        } else {
-            dvyk * (p.rvy5 * (p.rvy6 * kappa).atan()).sin() * p.lvyka // (4.E66)
-        };
-        let fy_prime = gyk * fy0; // (4.E74)
-        let fy = fy_prime + svyk; // (4.E58)
+        let dvyk = lat.muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * cos_atan(p.rvy4 * alpha); // (4.E67)
 
         // Aligning torque (4.E31)-(4.E47), combined slip (4.E71)-(4.E78); PAC2002: γz = γ* λγz.
         let gz = gamma * p.lgaz;
         let sht = p.qhz1 + p.qhz2 * dfz + (p.qhz3 + p.qhz4 * dfz) * gz; // (4.E35)
         let alpha_t = alpha + sht; // (4.E34)
-        let kya_p = guard(kya); // (4.E39)
-        let shf = shy + svy / kya_p; // (4.E38)
+        let kya_p = guard(lat.kya); // (4.E39)
+        let shf = lat.shy + lat.svy / kya_p; // (4.E38)
         let alpha_r = alpha + shf; // (4.E37)
         let bt = (p.qbz1 + p.qbz2 * dfz + p.qbz3 * dfz * dfz)
             * (1.0 + p.qbz4 * gz + p.qbz5 * gz.abs())
@@ -154,22 +133,70 @@ impl Pac2002 {
             * (1.0 + p.qdz3 * gz + p.qdz4 * gz * gz)
             * p.ltr; // (4.E42)-(4.E43), PAC2002 form
         let qez45 = p.qez4 + p.qez5 * gz;
-        let et_sign = if qez45 == 0.0 {
-            1.0
-        } else {
-            1.0 + qez45 * (bt * ct * alpha_t).atan() / std::f64::consts::FRAC_PI_2
-        };
-        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz) * et_sign).min(1.0); // (4.E44), Et ≤ 1
-        let br = p.qbz9 * p.lky / p.lmuy + p.qbz10 * by * cy; // (4.E45)
+        let br = p.qbz9 * p.lky / p.lmuy + p.qbz10 * lat.by * lat.cy; // (4.E45)
         let dr =
             fz * r0 * ((p.qdz6 + p.qdz7 * dfz) * p.lres + (p.qdz8 + p.qdz9 * dfz) * gz) * p.lmuy; // (4.E47), PAC2002 form; Cr = 1 (4.E46)
         let k_ratio = kxk / kya_p * kappa;
         let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
         let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
+
+        // The Magic Formulas `D sin|cos[C arctan{B x − E (B x − arctan B x)}]`: the products
+        // B x of Fx0 (4.E9), Fy0 (4.E19), Gxα (4.E51) and Gxα0 (4.E52), Gyκ (4.E59) and Gyκ0
+        // (4.E60), the trail (4.E73); then the arctangents inside SVyκ (4.E66) and Et (4.E44).
+        let b_x = [
+            bx * kx,
+            lat.by * lat.ay,
+            bxa * alpha_s,
+            bxa * shxa,
+            byk * kappa_s,
+            byk * shyk,
+            bt * alpha_teq,
+        ];
+        let inner = atan_n([
+            b_x[0],
+            b_x[1],
+            b_x[2],
+            b_x[3],
+            b_x[4],
+            b_x[5],
+            b_x[6],
+            p.rvy6 * kappa,
+            bt * ct * alpha_t,
+        ]);
+        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz)
+            * (1.0 + qez45 * inner[8] * FRAC_2_PI))
+            .min(1.0); // (4.E44), Et ≤ 1
+        let e = [ex, lat.ey, exa, exa, eyk, eyk, et];
+        let c = [cx, lat.cy, cxa, cxa, cyk, cyk, ct];
+        let mut psi = [0.0; 7];
+        for k in 0..7 {
+            psi[k] = b_x[k] - e[k] * (b_x[k] - inner[k]);
+        }
+        let outer = atan_n(psi);
+        let mut angle = [0.0; 8];
+        for k in 0..7 {
+            angle[k] = c[k] * outer[k];
+        }
+        angle[7] = p.rvy5 * inner[7];
+        let (sin, cos) = sin_cos_n(angle);
+
+        let fx0 = dx * sin[0] + svx; // (4.E9)
+        let fy0 = lat.dy * sin[1] + lat.svy; // (4.E19)
+        // (4.E51)-(4.E52) with Bxα = 0 are cos 0 / cos 0 = 1 exactly, likewise (4.E59)-(4.E60).
+        let gxa = cos[2] / cos[3]; // (4.E51)
+        let fx = gxa * fx0; // (4.E50)
+        let gyk = cos[4] / cos[5]; // (4.E59)
+        let svyk = if dvyk == 0.0 {
+            0.0
+        } else {
+            dvyk * sin[7] * p.lvyka // (4.E66)
+        };
+        let fy_prime = gyk * fy0; // (4.E74)
+        let fy = fy_prime + svyk; // (4.E58)
         let t = if dt == 0.0 {
             0.0 // (4.E73) with Dt = 0 (no trail coefficients): 0 whatever the cosine
         } else {
-            dt * mf_arg(bt, ct, et, alpha_teq).cos() * cos_a // (4.E73)
+            dt * cos[6] * cos_a // (4.E73)
         };
         let mzr = dr * cos_atan(br * alpha_req) * cos_a; // (4.E75), Cr = 1
         let s = r0 * (p.ssz1 + p.ssz2 * fy / fz0p + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls; // (4.E76)
@@ -188,7 +215,7 @@ impl Pac2002 {
     }
 }
 
-/// The pure-slip lateral force (4.E19) and the terms of it that later equations reuse.
+/// The coefficients of the pure-slip lateral force (4.E19), which later equations reuse.
 pub(crate) struct LateralPure {
     /// `Kyα` (4.E25), N/rad.
     pub(crate) kya: f64,
@@ -208,12 +235,11 @@ pub(crate) struct LateralPure {
     pub(crate) dy: f64,
     /// `αy` (4.E20), rad.
     pub(crate) ay: f64,
-    /// `Fy0` (4.E19), N.
-    pub(crate) fy0: f64,
 }
 
 impl Pac2002 {
-    /// (4.E19)-(4.E29) at load `fz` (> 0), `dfz` (4.E2a), `α*` (4.E3) and `γy = γ* λγy`.
+    /// (4.E20)-(4.E29) at load `fz` (> 0), `dfz` (4.E2a), `α*` (4.E3) and `γy = γ* λγy`: the
+    /// coefficients of `Fy0` (4.E19), whose Magic Formula the caller evaluates.
     pub(crate) fn lateral_pure(&self, fz: f64, dfz: f64, alpha: f64, gy: f64) -> LateralPure {
         let p = &self.coefficients;
         let kya = self.cornering_stiffness_at(fz, gy); // (4.E25), PAC2002 form
@@ -226,7 +252,6 @@ impl Pac2002 {
         let ey =
             ((p.pey1 + p.pey2 * dfz) * (1.0 - (p.pey3 + p.pey4 * gy) * sgn(ay)) * p.ley).min(1.0); // (4.E24), PAC2002 form, Ey ≤ 1
         let by = kya / guard(cy * dy); // (4.E26)
-        let fy0 = dy * mf_arg(by, cy, ey, ay).sin() + svy; // (4.E19)
         LateralPure {
             kya,
             shy,
@@ -237,7 +262,6 @@ impl Pac2002 {
             ey,
             dy,
             ay,
-            fy0,
         }
     }
 
@@ -259,13 +283,15 @@ impl Pac2002 {
         }
         let fz0p = self.coefficients.lfzo * self.nominal_load_n;
         let dfz = (fz_n - fz0p) / fz0p;
-        let gy = camber_rad.sin() * self.coefficients.lgay;
+        let gy = sin_cos(camber_rad).0 * self.coefficients.lgay;
         let l = self.lateral_pure(fz_n, dfz, slip_tan, gy);
         let bx = l.by * l.ay;
-        let psi = bx - l.ey * (bx - bx.atan());
+        let psi = bx - l.ey * (bx - atan(bx));
+        let (sin, cos) = sin_cos(l.cy * atan(psi));
+        let fy0 = l.dy * sin + l.svy; // (4.E19)
         let dpsi = l.by - l.ey * (l.by - l.by / (1.0 + bx * bx));
-        let slope = l.dy * (l.cy * psi.atan()).cos() * l.cy * dpsi / (1.0 + psi * psi);
-        (l.fy0, slope)
+        let slope = l.dy * cos * l.cy * dpsi / (1.0 + psi * psi);
+        (fy0, slope)
     }
 }
 
