@@ -108,8 +108,8 @@ mod planar;
 mod relaxation;
 mod steady;
 mod stiffness;
-mod trig;
 pub mod tir;
+mod trig;
 mod units;
 
 pub use coefficients::Coefficients;

@@ -9,7 +9,7 @@ use crate::params::Pac2002;
 use std::f64::consts::FRAC_2_PI;
 
 use crate::steady::{Clamped, SlipInput, guard, sgn};
-use crate::trig::{atan, atan_n, sin_cos, sin_cos_n};
+use crate::trig::{atan, atan8, exp, sin_cos, sin_cos2, sin_cos8};
 
 /// `cos(arctan x) = 1/√(1 + x²)`, exactly, without the two transcendental calls.
 fn cos_atan(x: f64) -> f64 {
@@ -80,7 +80,7 @@ impl Pac2002 {
         let fz0p = p.lfzo * fz0;
         let dfz = (fz - fz0p) / fz0p;
         // (4.E3) α* = tan α (sgn Vcx = +1), (4.E4) γ* = sin γ, (4.E6) cos'α = Vcx/Vc = cos α.
-        let ([sin_a, gamma], [cos_a, _]) = sin_cos_n([i.slip_angle_rad, i.camber_rad]);
+        let ([sin_a, gamma], [cos_a, _]) = sin_cos2([i.slip_angle_rad, i.camber_rad]);
         let alpha = sin_a / cos_a;
 
         // Longitudinal force, pure slip (4.E9)-(4.E18); PAC2002: γx = γ* λγx in (4.E13).
@@ -92,7 +92,7 @@ impl Pac2002 {
         let dx = mux * fz; // (4.E12)
         let ex = ((p.pex1 + p.pex2 * dfz + p.pex3 * dfz * dfz) * (1.0 - p.pex4 * sgn(kx)) * p.lex)
             .min(1.0); // (4.E14), Ex ≤ 1
-        let kxk = fz * (p.pkx1 + p.pkx2 * dfz) * (p.pkx3 * dfz).exp() * p.lkx; // (4.E15)
+        let kxk = fz * (p.pkx1 + p.pkx2 * dfz) * exp(p.pkx3 * dfz) * p.lkx; // (4.E15)
         let bx = kxk / guard(cx * dx); // (4.E16)
         let svx = fz * (p.pvx1 + p.pvx2 * dfz) * p.lvx * p.lmux; // (4.E18)
 
@@ -113,7 +113,8 @@ impl Pac2002 {
         let eyk = (p.rey1 + p.rey2 * dfz).min(1.0); // (4.E64), Eyκ ≤ 1
         let shyk = p.rhy1 + p.rhy2 * dfz; // (4.E65)
         let kappa_s = kappa + shyk; // (4.E61)
-        let dvyk = lat.muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * cos_atan(p.rvy4 * alpha); // (4.E67)
+        let dvyk =
+            lat.muy * fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * gamma) * cos_atan(p.rvy4 * alpha); // (4.E67)
 
         // Aligning torque (4.E31)-(4.E47), combined slip (4.E71)-(4.E78); PAC2002: γz = γ* λγz.
         let gz = gamma * p.lgaz;
@@ -140,9 +141,9 @@ impl Pac2002 {
         let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
         let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
 
-        // The Magic Formulas `D sin|cos[C arctan{B x − E (B x − arctan B x)}]`: the products
-        // B x of Fx0 (4.E9), Fy0 (4.E19), Gxα (4.E51) and Gxα0 (4.E52), Gyκ (4.E59) and Gyκ0
-        // (4.E60), the trail (4.E73); then the arctangents inside SVyκ (4.E66) and Et (4.E44).
+        // The Magic Formulas `D sin|cos[C arctan{B x − E (B x − arctan B x)}]` of Fx0 (4.E9),
+        // Fy0 (4.E19), Gxα (4.E51) and Gxα0 (4.E52), Gyκ (4.E59) and Gyκ0 (4.E60), the trail
+        // (4.E73), with the arctangents of Et (4.E44) and SVyκ (4.E66), eight at a time.
         let b_x = [
             bx * kx,
             lat.by * lat.ay,
@@ -151,34 +152,24 @@ impl Pac2002 {
             byk * kappa_s,
             byk * shyk,
             bt * alpha_teq,
-        ];
-        let inner = atan_n([
-            b_x[0],
-            b_x[1],
-            b_x[2],
-            b_x[3],
-            b_x[4],
-            b_x[5],
-            b_x[6],
-            p.rvy6 * kappa,
             bt * ct * alpha_t,
-        ]);
+        ];
+        let inner = atan8(b_x);
         let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz)
-            * (1.0 + qez45 * inner[8] * FRAC_2_PI))
+            * (1.0 + qez45 * inner[7] * FRAC_2_PI))
             .min(1.0); // (4.E44), Et ≤ 1
         let e = [ex, lat.ey, exa, exa, eyk, eyk, et];
-        let c = [cx, lat.cy, cxa, cxa, cyk, cyk, ct];
-        let mut psi = [0.0; 7];
+        let mut psi = [p.rvy6 * kappa; 8];
         for k in 0..7 {
             psi[k] = b_x[k] - e[k] * (b_x[k] - inner[k]);
         }
-        let outer = atan_n(psi);
+        let outer = atan8(psi);
+        let c = [cx, lat.cy, cxa, cxa, cyk, cyk, ct, p.rvy5];
         let mut angle = [0.0; 8];
-        for k in 0..7 {
+        for k in 0..8 {
             angle[k] = c[k] * outer[k];
         }
-        angle[7] = p.rvy5 * inner[7];
-        let (sin, cos) = sin_cos_n(angle);
+        let (sin, cos) = sin_cos8(angle);
 
         let fx0 = dx * sin[0] + svx; // (4.E9)
         let fy0 = lat.dy * sin[1] + lat.svy; // (4.E19)

@@ -113,20 +113,31 @@ pub struct Evaluation {
     pub clamped: Clamped,
 }
 
+/// `x` clamped into `[lo, hi]` (`lo` where both bounds are passed), and whether it was.
+/// Written without branches: an evaluation is a few hundred nanoseconds.
 fn clamp(x: f64, lo: f64, hi: f64, flag: &mut bool) -> f64 {
-    if x < lo {
-        *flag = true;
-        lo
-    } else if x > hi {
-        *flag = true;
-        hi
-    } else {
-        x
-    }
+    *flag = x < lo || x > hi;
+    if x < lo { lo } else { x.min(hi) }
 }
 
 impl SlipInput {
+    /// The inputs are finite and the angles in (−π/2, π/2); else the error naming the first
+    /// that is not.
+    #[inline]
     pub(crate) fn check(&self) -> Result<(), Error> {
+        let finite =
+            self.fz_n.is_finite() & self.slip_ratio.is_finite() & self.speed_m_per_s.is_finite();
+        if finite & (self.slip_angle_rad.abs() < FRAC_PI_2) & (self.camber_rad.abs() < FRAC_PI_2) {
+            Ok(())
+        } else {
+            self.error()
+        }
+    }
+
+    /// The error [`Self::check`] reports (the finiteness of every input first, in field order,
+    /// then the angles' range).
+    #[cold]
+    fn error(&self) -> Result<(), Error> {
         for (name, v) in [
             ("fz_n", self.fz_n),
             ("slip_ratio", self.slip_ratio),
