@@ -4,10 +4,10 @@
 //! [`Pac2002::evaluate`] adds `Mx` and `My` to these; [`Pac2002::evaluate_planar`] stops here,
 //! for a vehicle model that needs no more.
 
-use crate::error::Error;
-use crate::params::Pac2002;
 use std::f64::consts::FRAC_2_PI;
 
+use crate::error::Error;
+use crate::params::Pac2002;
 use crate::steady::{Clamped, SlipInput, guard, sgn};
 use crate::trig::{atan, atan8, exp, sin_cos, sin_cos2, sin_cos8};
 
@@ -159,6 +159,7 @@ impl Pac2002 {
             * (1.0 + qez45 * inner[7] * FRAC_2_PI))
             .min(1.0); // (4.E44), Et ≤ 1
         let e = [ex, lat.ey, exa, exa, eyk, eyk, et];
+        // The eighth lane: the arctangent inside SVyκ, of rVy6 κ.
         let mut psi = [p.rvy6 * kappa; 8];
         for k in 0..7 {
             psi[k] = b_x[k] - e[k] * (b_x[k] - inner[k]);
