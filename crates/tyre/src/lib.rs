@@ -109,6 +109,7 @@ mod relaxation;
 mod steady;
 mod stiffness;
 pub mod tir;
+mod trig;
 mod units;
 
 pub use coefficients::Coefficients;
