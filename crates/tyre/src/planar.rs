@@ -9,7 +9,7 @@ use std::f64::consts::FRAC_2_PI;
 use crate::error::Error;
 use crate::params::Pac2002;
 use crate::steady::{Clamped, SlipInput, guard, sgn};
-use crate::trig::{atan, atan8, exp, sin_cos, sin_cos2, sin_cos8};
+use crate::trig::{atan, atan2_lanes, atan8, exp, sin_cos, sin_cos2, sin_cos8};
 
 /// `cos(arctan x) = 1/√(1 + x²)`, exactly, without the two transcendental calls.
 fn cos_atan(x: f64) -> f64 {
@@ -141,55 +141,77 @@ impl Pac2002 {
         let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
         let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
 
-        // The Magic Formulas `D sin|cos[C arctan{B x − E (B x − arctan B x)}]` of Fx0 (4.E9),
-        // Fy0 (4.E19), Gxα (4.E51) and Gxα0 (4.E52), Gyκ (4.E59) and Gyκ0 (4.E60), the trail
-        // (4.E73), with the arctangents of Et (4.E44) and SVyκ (4.E66), eight at a time.
-        let b_x = [
-            bx * kx,
-            lat.by * lat.ay,
-            bxa * alpha_s,
-            bxa * shxa,
-            byk * kappa_s,
-            byk * shyk,
-            bt * alpha_teq,
-            bt * ct * alpha_t,
-        ];
-        let inner = atan8(b_x);
-        let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz)
-            * (1.0 + qez45 * inner[7] * FRAC_2_PI))
-            .min(1.0); // (4.E44), Et ≤ 1
-        let e = [ex, lat.ey, exa, exa, eyk, eyk, et];
-        // The eighth lane: the arctangent inside SVyκ, of rVy6 κ.
-        let mut psi = [p.rvy6 * kappa; 8];
-        for k in 0..7 {
-            psi[k] = b_x[k] - e[k] * (b_x[k] - inner[k]);
-        }
-        let outer = atan8(psi);
-        let c = [cx, lat.cy, cxa, cxa, cyk, cyk, ct, p.rvy5];
-        let mut angle = [0.0; 8];
-        for k in 0..8 {
-            angle[k] = c[k] * outer[k];
-        }
-        let (sin, cos) = sin_cos8(angle);
+        // A tyre without combined-slip weights (Bxα = Byκ = 0), κ-induced lateral force
+        // (DVyκ = 0) or trail (Dt = 0), as real PAC2002 files often are: only Fx0 and Fy0 need
+        // their Magic Formulas, two lanes instead of eight. The weights are then 1 and SVyκ
+        // and t are 0 exactly, so both ways give the same numbers bit for bit (the lanes'
+        // functions are the same whatever the width).
+        let (fx0, fy0, fx, fy_prime, fy, t) =
+            if bxa == 0.0 && byk == 0.0 && dvyk == 0.0 && dt == 0.0 {
+                let b_x = [bx * kx, lat.by * lat.ay];
+                let inner = atan2_lanes(b_x);
+                let e = [ex, lat.ey];
+                let outer = atan2_lanes([
+                    b_x[0] - e[0] * (b_x[0] - inner[0]),
+                    b_x[1] - e[1] * (b_x[1] - inner[1]),
+                ]);
+                let (sin, _) = sin_cos2([cx * outer[0], lat.cy * outer[1]]);
+                let fx0 = dx * sin[0] + svx; // (4.E9)
+                let fy0 = lat.dy * sin[1] + lat.svy; // (4.E19)
+                (fx0, fy0, fx0, fy0, fy0 + 0.0, 0.0)
+            } else {
+                // The Magic Formulas `D sin|cos[C arctan{B x − E (B x − arctan B x)}]` of
+                // Fx0 (4.E9), Fy0 (4.E19), Gxα (4.E51) and Gxα0 (4.E52), Gyκ (4.E59) and
+                // Gyκ0 (4.E60), the trail (4.E73), with the arctangents of Et (4.E44) and
+                // SVyκ (4.E66), eight at a time.
+                let b_x = [
+                    bx * kx,
+                    lat.by * lat.ay,
+                    bxa * alpha_s,
+                    bxa * shxa,
+                    byk * kappa_s,
+                    byk * shyk,
+                    bt * alpha_teq,
+                    bt * ct * alpha_t,
+                ];
+                let inner = atan8(b_x);
+                let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz)
+                    * (1.0 + qez45 * inner[7] * FRAC_2_PI))
+                    .min(1.0); // (4.E44), Et ≤ 1
+                let e = [ex, lat.ey, exa, exa, eyk, eyk, et];
+                // The eighth lane: the arctangent inside SVyκ, of rVy6 κ.
+                let mut psi = [p.rvy6 * kappa; 8];
+                for k in 0..7 {
+                    psi[k] = b_x[k] - e[k] * (b_x[k] - inner[k]);
+                }
+                let outer = atan8(psi);
+                let c = [cx, lat.cy, cxa, cxa, cyk, cyk, ct, p.rvy5];
+                let mut angle = [0.0; 8];
+                for k in 0..8 {
+                    angle[k] = c[k] * outer[k];
+                }
+                let (sin, cos) = sin_cos8(angle);
 
-        let fx0 = dx * sin[0] + svx; // (4.E9)
-        let fy0 = lat.dy * sin[1] + lat.svy; // (4.E19)
-        // (4.E51)-(4.E52) with Bxα = 0 are cos 0 / cos 0 = 1 exactly, likewise (4.E59)-(4.E60).
-        let gxa = cos[2] / cos[3]; // (4.E51)
-        let fx = gxa * fx0; // (4.E50)
-        let gyk = cos[4] / cos[5]; // (4.E59)
-        let svyk = if dvyk == 0.0 {
-            0.0
-        } else {
-            dvyk * sin[7] * p.lvyka // (4.E66)
-        };
-        let fy_prime = gyk * fy0; // (4.E74)
-        let fy = fy_prime + svyk; // (4.E58)
-        let t = if dt == 0.0 {
-            0.0 // (4.E73) with Dt = 0 (no trail coefficients): 0 whatever the cosine
-        } else {
-            dt * cos[6] * cos_a // (4.E73)
-        };
+                let fx0 = dx * sin[0] + svx; // (4.E9)
+                let fy0 = lat.dy * sin[1] + lat.svy; // (4.E19)
+                // (4.E51)-(4.E52) with Bxα = 0 are cos 0 / cos 0 = 1 exactly, likewise (4.E59)-(4.E60).
+                let gxa = cos[2] / cos[3]; // (4.E51)
+                let fx = gxa * fx0; // (4.E50)
+                let gyk = cos[4] / cos[5]; // (4.E59)
+                let svyk = if dvyk == 0.0 {
+                    0.0
+                } else {
+                    dvyk * sin[7] * p.lvyka // (4.E66)
+                };
+                let fy_prime = gyk * fy0; // (4.E74)
+                let fy = fy_prime + svyk; // (4.E58)
+                let t = if dt == 0.0 {
+                    0.0 // (4.E73) with Dt = 0 (no trail coefficients): 0 whatever the cosine
+                } else {
+                    dt * cos[6] * cos_a // (4.E73)
+                };
+                (fx0, fy0, fx, fy_prime, fy, t)
+            };
         let mzr = dr * cos_atan(br * alpha_req) * cos_a; // (4.E75), Cr = 1
         let s = r0 * (p.ssz1 + p.ssz2 * fy / fz0p + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls; // (4.E76)
         let mz = -t * fy_prime + mzr + s * fx; // (4.E71)-(4.E72)

@@ -240,6 +240,12 @@ pub(crate) fn atan8(x: [f64; 8]) -> [f64; 8] {
     atan_lanes(f64x8::new(x)).to_array()
 }
 
+/// `atan x` of both.
+#[inline(always)]
+pub(crate) fn atan2_lanes(x: [f64; 2]) -> [f64; 2] {
+    atan_lanes(f64x2::new(x)).to_array()
+}
+
 /// `atan x`.
 #[inline(always)]
 pub(crate) fn atan(x: f64) -> f64 {
