@@ -17,7 +17,7 @@ use kandc_dynamics::{
 use crate::common::{A_M, B_M, HALF_TRACK_M, RATIO, SPRUNG_KG, UNSPRUNG_KG, WHEEL_RADIUS_M};
 
 /// The drivers' view of the hand-built vehicle (its outline as a saloon's).
-fn info() -> VehicleInfo {
+pub(crate) fn info() -> VehicleInfo {
     VehicleInfo {
         wheelbase_m: A_M + B_M,
         steering_ratio: RATIO,

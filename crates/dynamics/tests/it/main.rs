@@ -17,6 +17,7 @@ mod frf;
 mod lane_change;
 mod maps;
 mod profiles;
+mod run_end;
 mod sine_dwell;
 mod statics;
 mod steering;
