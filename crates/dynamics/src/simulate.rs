@@ -17,7 +17,7 @@
 //!
 //! The step, measured on the reference sedan of the vehicle crate's fixtures against runs at
 //! 0.25 ms, over the five standard manoeuvres with the study's settings (step steer, swept-sine
-//! f1…f6, constant radius, lane change, slowly increasing steer and the 46 runs of the
+//! f1…f6, constant radius, lane change, slowly increasing steer and the 32 runs of the
 //! sine-with-dwell series; every reported number, the sine-with-dwell ratios and the paths in
 //! absolute terms, the rest relative): the largest deviation is 3.5e-5 at 2 ms, 1.9e-5 at
 //! 2.5 ms, 7.2e-5 at 5 ms (a sine-with-dwell ratio at 1.75 s; f5 5.9e-5, the step's yaw-rate
