@@ -256,21 +256,28 @@ pub(crate) fn atan(x: f64) -> f64 {
 #[inline(always)]
 pub(crate) fn sin_cos8(x: [f64; 8]) -> ([f64; 8], [f64; 8]) {
     let (s, c, exact) = sin_cos_lanes(f64x8::new(x));
-    if exact.all() {
-        (s.to_array(), c.to_array())
-    } else {
-        sin_cos_fallback(x, s.to_array(), c.to_array(), exact.to_array())
-    }
+    reduced_or_library(x, exact.all(), [s, c, exact].map(f64x8::to_array))
 }
 
 /// `(sin x, cos x)` of both.
 #[inline(always)]
 pub(crate) fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
     let (s, c, exact) = sin_cos_lanes(f64x2::new(x));
-    if exact.all() {
-        (s.to_array(), c.to_array())
+    reduced_or_library(x, exact.all(), [s, c, exact].map(f64x2::to_array))
+}
+
+/// The lanes' sines and cosines `[sin, cos, exact]` as the reduction gave them where
+/// `all_exact`, else with the lanes it could not take from [`sin_cos_fallback`].
+#[inline(always)]
+fn reduced_or_library<const N: usize>(
+    x: [f64; N],
+    all_exact: bool,
+    [sin, cos, exact]: [[f64; N]; 3],
+) -> ([f64; N], [f64; N]) {
+    if all_exact {
+        (sin, cos)
     } else {
-        sin_cos_fallback(x, s.to_array(), c.to_array(), exact.to_array())
+        sin_cos_fallback(x, sin, cos, exact)
     }
 }
 
