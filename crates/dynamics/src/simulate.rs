@@ -329,7 +329,14 @@ pub fn simulate_with(
         if let Some(f) = on_state.as_deref_mut() {
             f(t, &state);
         }
-        if k == n_periods || driver.finished() {
+        if k == n_periods {
+            break;
+        }
+        if driver.finished() {
+            // The run is over before its duration: done, for the progress callback too.
+            if let Some(p) = progress.as_deref_mut() {
+                p(1.0);
+            }
             break;
         }
         if !controls.steering_wheel_rad.is_finite()

@@ -5,7 +5,7 @@
 use kandc_dynamics::controls::{Controls, Driver, Observation};
 use kandc_dynamics::manoeuvre::ConstantRadius;
 use kandc_dynamics::manoeuvre::constant_radius::AFTER_LIMIT_S;
-use kandc_dynamics::{Manoeuvre, SimulationOptions, initial_state, simulate};
+use kandc_dynamics::{Hooks, Manoeuvre, SimulationOptions, initial_state, simulate, simulate_with};
 
 /// The same driver, never ending its run.
 struct Whole<D: Driver>(D);
@@ -35,7 +35,15 @@ fn the_constant_radius_run_ends_after_its_limit_with_the_whole_runs_metrics() {
         ..SimulationOptions::default()
     };
     let mut whole_driver = Whole(run.driver.clone());
-    let ended = simulate(&model, &init, &mut run.driver, &options).unwrap();
+    // The progress callback hears the end (1.0) when the driver ends the run early.
+    let mut last_progress = 0.0;
+    let mut progress = |f: f64| last_progress = f;
+    let hooks = Hooks {
+        progress: Some(&mut progress),
+        ..Hooks::default()
+    };
+    let ended = simulate_with(&model, &init, &mut run.driver, &options, hooks).unwrap();
+    assert!((last_progress - 1.0).abs() < f64::EPSILON, "{last_progress}");
     let whole = simulate(&model, &init, &mut whole_driver, &options).unwrap();
     let of = |h: &Vec<_>| manoeuvre.metrics(&info, std::slice::from_ref(h)).unwrap();
     let (a, b) = (of(&ended), of(&whole));
