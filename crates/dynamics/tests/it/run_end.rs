@@ -43,7 +43,10 @@ fn the_constant_radius_run_ends_after_its_limit_with_the_whole_runs_metrics() {
         ..Hooks::default()
     };
     let ended = simulate_with(&model, &init, &mut run.driver, &options, hooks).unwrap();
-    assert!((last_progress - 1.0).abs() < f64::EPSILON, "{last_progress}");
+    assert!(
+        (last_progress - 1.0).abs() < f64::EPSILON,
+        "{last_progress}"
+    );
     let whole = simulate(&model, &init, &mut whole_driver, &options).unwrap();
     let of = |h: &Vec<_>| manoeuvre.metrics(&info, std::slice::from_ref(h)).unwrap();
     let (a, b) = (of(&ended), of(&whole));
