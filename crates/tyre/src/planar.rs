@@ -6,6 +6,8 @@
 
 use std::f64::consts::FRAC_2_PI;
 
+use wide::f64x8;
+
 use crate::error::Error;
 use crate::params::Pac2002;
 use crate::steady::{Clamped, SlipInput, guard, sgn};
@@ -70,6 +72,10 @@ impl Pac2002 {
     /// them at once, then the outer arctangents, then the sines and cosines
     /// ([`crate::trig`]), so that the processor overlaps the chains instead of waiting on each.
     #[allow(clippy::too_many_lines)] // Reason: one equation per line, in the book's order.
+    // Reason: its two callers take it whole, so that the clamped input reaches it in registers
+    // rather than through memory.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
     pub(crate) fn planar(&self, i: &SlipInput) -> Planar {
         let p = &self.coefficients;
         let fz = i.fz_n;
@@ -133,10 +139,17 @@ impl Pac2002 {
             * (p.qdz1 + p.qdz2 * dfz)
             * (1.0 + p.qdz3 * gz + p.qdz4 * gz * gz)
             * p.ltr; // (4.E42)-(4.E43), PAC2002 form
-        let qez45 = p.qez4 + p.qez5 * gz;
+        // (4.E44) before its arctangent: Et = Et0 + Et1 arctan(Bt Ct αt), so that only a
+        // multiplication and an addition wait for that arctangent.
+        let et0 = p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz;
+        let et1 = et0 * (p.qez4 + p.qez5 * gz) * FRAC_2_PI;
         let br = p.qbz9 * p.lky / p.lmuy + p.qbz10 * lat.by * lat.cy; // (4.E45)
         let dr =
             fz * r0 * ((p.qdz6 + p.qdz7 * dfz) * p.lres + (p.qdz8 + p.qdz9 * dfz) * gz) * p.lmuy; // (4.E47), PAC2002 form; Cr = 1 (4.E46)
+        // (4.E76) as the part the Magic Formulas do not change and the slope in Fy, so that
+        // only a multiplication and an addition wait for Fy.
+        let s_fixed = r0 * (p.ssz1 + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls;
+        let s_per_fy = r0 * p.ssz2 / fz0p * p.ls;
         let k_ratio = kxk / kya_p * kappa;
         let alpha_teq = (alpha_t * alpha_t + k_ratio * k_ratio).sqrt() * sgn(alpha_t); // (4.E77)
         let alpha_req = (alpha_r * alpha_r + k_ratio * k_ratio).sqrt() * sgn(alpha_r); // (4.E78)
@@ -164,7 +177,7 @@ impl Pac2002 {
                 // Fx0 (4.E9), Fy0 (4.E19), Gxα (4.E51) and Gxα0 (4.E52), Gyκ (4.E59) and
                 // Gyκ0 (4.E60), the trail (4.E73), with the arctangents of Et (4.E44) and
                 // SVyκ (4.E66), eight at a time.
-                let b_x = [
+                let args = [
                     bx * kx,
                     lat.by * lat.ay,
                     bxa * alpha_s,
@@ -174,23 +187,20 @@ impl Pac2002 {
                     bt * alpha_teq,
                     bt * ct * alpha_t,
                 ];
+                let b_x = f64x8::new(args);
                 let inner = atan8(b_x);
-                let et = ((p.qez1 + p.qez2 * dfz + p.qez3 * dfz * dfz)
-                    * (1.0 + qez45 * inner[7] * FRAC_2_PI))
-                    .min(1.0); // (4.E44), Et ≤ 1
-                let e = [ex, lat.ey, exa, exa, eyk, eyk, et];
-                // The eighth lane: the arctangent inside SVyκ, of rVy6 κ.
-                let mut psi = [p.rvy6 * kappa; 8];
-                for k in 0..7 {
-                    psi[k] = b_x[k] - e[k] * (b_x[k] - inner[k]);
-                }
-                let outer = atan8(psi);
-                let c = [cx, lat.cy, cxa, cxa, cyk, cyk, ct, p.rvy5];
-                let mut angle = [0.0; 8];
-                for k in 0..8 {
-                    angle[k] = c[k] * outer[k];
-                }
-                let (sin, cos) = sin_cos8(angle);
+                let et = (et0 + et1 * inner.to_array()[7]).min(1.0); // (4.E44), Et ≤ 1
+                // The outer arctangents' arguments `B x − E (B x − arctan B x)`, computed in the
+                // vector registers; the eighth lane is the arctangent inside SVyκ, of rVy6 κ:
+                // its `B x − arctan B x` is masked to zero, so that it is rVy6 κ exactly.
+                let e = f64x8::new([ex, lat.ey, exa, exa, eyk, eyk, et, 0.0]);
+                let mut outer_args = args;
+                outer_args[7] = p.rvy6 * kappa;
+                let keep = f64::from_bits(u64::MAX);
+                let first_seven = f64x8::new([keep, keep, keep, keep, keep, keep, keep, 0.0]);
+                let outer = atan8(f64x8::new(outer_args) - e * ((b_x - inner) & first_seven));
+                let c = f64x8::new([cx, lat.cy, cxa, cxa, cyk, cyk, ct, p.rvy5]);
+                let (sin, cos) = sin_cos8(c * outer);
 
                 let fx0 = dx * sin[0] + svx; // (4.E9)
                 let fy0 = lat.dy * sin[1] + lat.svy; // (4.E19)
@@ -208,12 +218,12 @@ impl Pac2002 {
                 let t = if dt == 0.0 {
                     0.0 // (4.E73) with Dt = 0 (no trail coefficients): 0 whatever the cosine
                 } else {
-                    dt * cos[6] * cos_a // (4.E73)
+                    dt * cos_a * cos[6] // (4.E73)
                 };
                 (fx0, fy0, fx, fy_prime, fy, t)
             };
         let mzr = dr * cos_atan(br * alpha_req) * cos_a; // (4.E75), Cr = 1
-        let s = r0 * (p.ssz1 + p.ssz2 * fy / fz0p + (p.ssz3 + p.ssz4 * dfz) * gamma) * p.ls; // (4.E76)
+        let s = s_fixed + s_per_fy * fy; // (4.E76)
         let mz = -t * fy_prime + mzr + s * fx; // (4.E71)-(4.E72)
 
         Planar {

@@ -2,7 +2,7 @@
 //!
 //! An evaluation's eight Magic Formulas (`Fx0`, `Fy0`, `Gxα`, `Gxα0`, `Gyκ`, `Gyκ0`, the trail,
 //! `SVyκ`) are independent, so they go through each stage (inner arctangent, outer arctangent,
-//! sine or cosine) side by side: [`atan8`] and [`sin_cos8`] take the eight arguments as
+//! sine or cosine) side by side: [`atan8`] and [`sin_cos8`] take the eight arguments as one
 //! `wide::f64x8`, which on the baseline x86-64 target is four SSE2 registers whose operations
 //! are issued interleaved, and the processor overlaps them. The approximations have no calls
 //! and no branches on the argument (the sine's rare fallback aside). The system library's
@@ -234,10 +234,10 @@ fn sin_cos_lanes<L: Lanes>(x: L) -> (L, L, L) {
     (sin_x, cos_x, exact)
 }
 
-/// `atan x` of each of the eight.
+/// `atan x` of each of the eight lanes.
 #[inline(always)]
-pub(crate) fn atan8(x: [f64; 8]) -> [f64; 8] {
-    atan_lanes(f64x8::new(x)).to_array()
+pub(crate) fn atan8(x: f64x8) -> f64x8 {
+    atan_lanes(x)
 }
 
 /// `atan x` of both.
@@ -252,11 +252,15 @@ pub(crate) fn atan(x: f64) -> f64 {
     atan_lanes(f64x2::splat(x)).to_array()[0]
 }
 
-/// `(sin x, cos x)` of each of the eight.
+/// `(sin x, cos x)` of each of the eight lanes.
 #[inline(always)]
-pub(crate) fn sin_cos8(x: [f64; 8]) -> ([f64; 8], [f64; 8]) {
-    let (s, c, exact) = sin_cos_lanes(f64x8::new(x));
-    reduced_or_library(x, exact.all(), [s, c, exact].map(f64x8::to_array))
+pub(crate) fn sin_cos8(x: f64x8) -> ([f64; 8], [f64; 8]) {
+    let (s, c, exact) = sin_cos_lanes(x);
+    reduced_or_library(
+        x.to_array(),
+        exact.all(),
+        [s, c, exact].map(f64x8::to_array),
+    )
 }
 
 /// `(sin x, cos x)` of both.
@@ -347,6 +351,7 @@ fn sin_cos_fallback<const N: usize>(
 #[allow(clippy::float_cmp)] // Reason: the special values are exact.
 mod tests {
     use super::{atan, atan8, exp, sin_cos, sin_cos2, sin_cos8};
+    use wide::f64x8;
 
     /// Two units in the last place, relative.
     const TWO_ULP: f64 = 2.0 * f64::EPSILON;
@@ -479,8 +484,8 @@ mod tests {
     #[test]
     fn each_lane_is_the_single_argument_function() {
         let x = [0.3, -2.0, 1e-9, 4.0, -0.45, 2.44, 1e6, -f64::INFINITY];
-        let a = atan8(x);
-        let (s, c) = sin_cos8(x);
+        let a = atan8(f64x8::new(x)).to_array();
+        let (s, c) = sin_cos8(f64x8::new(x));
         for k in 0..8 {
             assert_eq!(a[k].to_bits(), atan(x[k]).to_bits());
             let (sk, ck) = sin_cos(x[k]);

@@ -202,6 +202,23 @@ fn inputs_outside_the_ranges_are_clamped_and_reported() {
     assert!(cam.clamped.camber && (cam.used.camber_rad - 0.26181).abs() < 1e-15);
     let slip = t.evaluate(&input(4850.0, 3.0, 0.0, 0.0)).unwrap();
     assert!(slip.clamped.slip_ratio && (slip.used.slip_ratio - 1.5).abs() < 1e-15);
+    // Below the ranges (the file's FZMIN = 225, KPUMIN = -1.5, CAMMIN = -0.26181): the lower
+    // bound, flagged; on a bound: unchanged, not flagged.
+    let low = t.evaluate(&input(100.0, -2.0, 0.0, -0.4)).unwrap();
+    assert_eq!(
+        (low.used.fz_n, low.used.slip_ratio, low.used.camber_rad),
+        (225.0, -1.5, -0.26181)
+    );
+    assert!(low.clamped.fz && low.clamped.slip_ratio && low.clamped.camber);
+    assert!(!low.clamped.slip_angle);
+    let on = t.evaluate(&input(225.0, -1.5, 0.0, -0.26181)).unwrap();
+    assert!(!on.clamped.any());
+    assert_eq!(
+        on.forces,
+        t.evaluate(&input(100.0, -1.5, 0.0, -0.26181))
+            .unwrap()
+            .forces
+    );
     // Off the ground: no force; not a number: an error naming the input.
     assert_eq!(
         t.evaluate(&input(-1.0, 0.1, 0.1, 0.0)).unwrap().forces.fy_n,
