@@ -71,10 +71,9 @@ impl Pac2002 {
     /// are written in stages: every coefficient first, then the inner arctangents of all of
     /// them at once, then the outer arctangents, then the sines and cosines
     /// ([`crate::trig`]), so that the processor overlaps the chains instead of waiting on each.
-    #[allow(clippy::too_many_lines)] // Reason: one equation per line, in the book's order.
-    // Reason: its two callers take it whole, so that the clamped input reaches it in registers
-    // rather than through memory.
-    #[allow(clippy::inline_always)]
+    // Reason: one equation per line, in the book's order; and its two callers take it whole,
+    // so that the clamped input reaches it in registers rather than through memory.
+    #[allow(clippy::too_many_lines, clippy::inline_always)]
     #[inline(always)]
     pub(crate) fn planar(&self, i: &SlipInput) -> Planar {
         let p = &self.coefficients;
