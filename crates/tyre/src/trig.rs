@@ -365,6 +365,18 @@ mod tests {
         }
     }
 
+    /// Asserts that every `(x, got, want)` agrees within [`TWO_ULP`], naming the worst `x`.
+    fn assert_within_two_ulp(cases: impl IntoIterator<Item = (f64, f64, f64)>) {
+        let (mut worst, mut at) = (0.0, 0.0);
+        for (x, got, want) in cases {
+            let e = rel(got, want);
+            if e > worst {
+                (worst, at) = (e, x);
+            }
+        }
+        assert!(worst <= TWO_ULP, "relative error {worst:e} at x = {at:e}");
+    }
+
     /// Arguments from 1e-300 to 1e300 in geometric steps, both signs, with dense linear
     /// sweeps through the intervals the approximations switch between.
     fn arguments(dense_to: f64) -> Vec<f64> {
@@ -397,19 +409,7 @@ mod tests {
 
     #[test]
     fn atan_is_within_two_ulp_of_the_standard_library_everywhere() {
-        let mut worst = (0.0, 0.0);
-        for x in arguments(10.0) {
-            let e = rel(atan(x), x.atan());
-            if e > worst.0 {
-                worst = (e, x);
-            }
-        }
-        assert!(
-            worst.0 <= TWO_ULP,
-            "relative error {:e} at x = {:e}",
-            worst.0,
-            worst.1
-        );
+        assert_within_two_ulp(arguments(10.0).into_iter().map(|x| (x, atan(x), x.atan())));
         assert_eq!(atan(0.0).to_bits(), 0.0_f64.to_bits());
         assert_eq!(atan(-0.0).to_bits(), (-0.0_f64).to_bits());
         assert_eq!(atan(f64::INFINITY), std::f64::consts::FRAC_PI_2);
@@ -433,21 +433,10 @@ mod tests {
             }
             xs.extend([m * (1.0 + 1e-6), m * (1.0 - 3e-5), m + 1e-12]);
         }
-        let mut worst = (0.0, 0.0);
-        for x in xs {
+        assert_within_two_ulp(xs.into_iter().flat_map(|x| {
             let (s, c) = sin_cos(x);
-            for e in [rel(s, x.sin()), rel(c, x.cos())] {
-                if e > worst.0 {
-                    worst = (e, x);
-                }
-            }
-        }
-        assert!(
-            worst.0 <= TWO_ULP,
-            "relative error {:e} at x = {:e}",
-            worst.0,
-            worst.1
-        );
+            [(x, s, x.sin()), (x, c, x.cos())]
+        }));
         assert_eq!(sin_cos(-0.0).0.to_bits(), (-0.0_f64).to_bits());
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
         for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
@@ -459,23 +448,9 @@ mod tests {
     #[test]
     fn exp_is_within_two_ulp_of_the_standard_library() {
         let n = 200_000;
-        let mut worst = (0.0, 0.0);
-        for i in 0..=n {
-            let x = -720.0 + 1440.0 * f64::from(i) / f64::from(n);
-            let e = rel(exp(x), x.exp());
-            if e > worst.0 {
-                worst = (e, x);
-            }
-        }
-        for x in [0.0, -0.0, 1e-300, -1e-20, 1e-9] {
-            assert!(rel(exp(x), x.exp()) <= TWO_ULP);
-        }
-        assert!(
-            worst.0 <= TWO_ULP,
-            "relative error {:e} at x = {:e}",
-            worst.0,
-            worst.1
-        );
+        let sweep = (0..=n).map(|i| -720.0 + 1440.0 * f64::from(i) / f64::from(n));
+        let small = [0.0, -0.0, 1e-300, -1e-20, 1e-9];
+        assert_within_two_ulp(sweep.chain(small).map(|x| (x, exp(x), x.exp())));
         assert_eq!(exp(f64::INFINITY), f64::INFINITY);
         assert_eq!(exp(f64::NEG_INFINITY), 0.0);
         assert!(exp(f64::NAN).is_nan());

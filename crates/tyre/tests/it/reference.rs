@@ -182,8 +182,8 @@ fn pac2002(m: &HashMap<String, f64>, fz: f64, k: f64, a: f64, g: f64, vx: f64) -
 }
 
 /// Relative 1e-13, with a floor of 1e-9 N (N·m) for values near zero: the two differ only
-/// by rounding (the crate's own arctangent, sine, cosine and exponential, `ε` = 1e-12 N in three divisors, identities
-/// such as `sin(2 arctan u) = 2u/(1 + u²)`).
+/// by rounding (the crate's own arctangent, sine, cosine and exponential, `ε` = 1e-12 N in
+/// three divisors, identities such as `sin(2 arctan u) = 2u/(1 + u²)`).
 fn tolerance(want: f64) -> f64 {
     (1e-13 * want.abs()).max(1e-9)
 }
