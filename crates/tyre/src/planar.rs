@@ -170,6 +170,7 @@ impl Pac2002 {
                 let (sin, _) = sin_cos2([cx * outer[0], lat.cy * outer[1]]);
                 let fx0 = dx * sin[0] + svx; // (4.E9)
                 let fy0 = lat.dy * sin[1] + lat.svy; // (4.E19)
+                // Fy = Fy' + SVyκ with SVyκ = 0, as the eight lanes form it (the same signed zero).
                 (fx0, fy0, fx0, fy0, fy0 + 0.0, 0.0)
             } else {
                 // The Magic Formulas `D sin|cos[C arctan{B x − E (B x − arctan B x)}]` of

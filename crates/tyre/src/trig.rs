@@ -252,7 +252,9 @@ pub(crate) fn atan(x: f64) -> f64 {
     atan_lanes(f64x2::splat(x)).to_array()[0]
 }
 
-/// `(sin x, cos x)` of each of the eight lanes.
+/// `(sin x, cos x)` of each of the eight lanes, as arrays: returned in vector registers
+/// instead, the evaluation measured twice as slow with the tyre on the benchmark's stack (as
+/// fast with it on the heap).
 #[inline(always)]
 pub(crate) fn sin_cos8(x: f64x8) -> ([f64; 8], [f64; 8]) {
     let (s, c, exact) = sin_cos_lanes(x);
