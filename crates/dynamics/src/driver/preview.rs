@@ -179,10 +179,11 @@ pub enum Release {
 }
 
 /// Whether a path follower has lost its path: the cross-track error `cross_track_m` (m)
-/// beyond `max_error_m` in magnitude, or the steering-wheel angle reached `steering_wheel_rad`
-/// (rad) at the lock `lock_rad` (ISO 4138's run to the limit: the car cannot hold the path
-/// any more). The constant-radius metrics end their record here, and the driver that ends
-/// the run after the limit ([`PathFollower::ending_after_limit`]) asks the same.
+/// beyond `max_error_m` in magnitude, or the steering-wheel angle `steering_wheel_rad` (rad)
+/// at or beyond the lock `lock_rad` (ISO 4138's run to the limit: the car cannot hold the
+/// path any more). The constant-radius metrics end their record here, the driver that ends
+/// the run after the limit ([`PathFollower::ending_after_limit`]) asks the same of the angle
+/// observed, and the throttle's release of the angle the driver asks.
 #[must_use]
 pub fn path_lost(
     cross_track_m: f64,
@@ -363,7 +364,9 @@ impl Driver for PathFollower {
                 }
             }
             Release::PathLost { max_error_m } => {
-                if e.abs() > max_error_m || wanted.abs() >= lock {
+                // On the angle the law asks (the throttle goes as soon as it would pass the
+                // lock), where the limit and the run's end take the angle observed.
+                if path_lost(e, wanted, max_error_m, lock) {
                     self.speed.release();
                 }
             }
@@ -381,8 +384,29 @@ impl Driver for PathFollower {
                     ..
                 }),
                 Some(t),
-            ) => t - t0 >= linger_s,
+            ) => lingered(t0, t, linger_s),
             _ => false,
         }
+    }
+}
+
+/// Whether `linger_s` (s) have passed from `t0_s` to `t_s`, to within 1 ns: sample times are
+/// sums of the control period, so their difference can fall an ulp short of a whole number
+/// of periods (205 × 0.01 − 5 × 0.01 < 2), and without the margin the run would end one
+/// period late.
+fn lingered(t0_s: f64, t_s: f64, linger_s: f64) -> bool {
+    t_s - t0_s + 1e-9 >= linger_s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::lingered;
+
+    #[test]
+    fn two_seconds_of_ten_millisecond_samples_have_passed_despite_rounding() {
+        let (t0, t) = (5.0 * 0.01, 205.0 * 0.01);
+        assert!(t - t0 < 2.0, "the rounding this guards against");
+        assert!(lingered(t0, t, 2.0));
+        assert!(!lingered(t0, 204.0 * 0.01, 2.0));
     }
 }
