@@ -8,9 +8,13 @@
 //! column is integrated exactly by exponential time differencing (the `integrator` module's
 //! doc has the method and its sources). The modes the step must resolve are then the wheel hop
 //! (7–12 Hz), the tyres' relaxation (`|Vx|/σ` ≈ 60–100 1/s at 100 km/h) and, with
-//! relaxation, the spin with the relaxed slip ratio (`ω² = Kxκ R² / (Iw σκ)`, about 120 rad/s
-//! at the sedan's front static load: `Kxκ` ≈ 80 kN, `σκ` ≈ 0.62 m, `R` ≈ 0.33 m, `Iw` =
-//! 0.95 kg m²): `|λ h|` ≤ 0.9 at the default 5 ms against the method's 2.8. The column
+//! relaxation, the spin with the relaxed slip ratio: from `Iw Ω̇ = −R Kxκ κ'` and the
+//! relaxation `σκ κ̇' = R Ω − V (1 + κ')` (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed.,
+//! 2012, ch. 7), at constant `V` the wheel speed `Ω` and the relaxed slip `κ'` oscillate at
+//! `ω² = Kxκ R² / (Iw σκ)` (damped by `V/σκ`), about 120 rad/s at the sedan's front static
+//! load (`Kxκ` ≈ 80 kN, `σκ` ≈ 0.62 m, `R` ≈ 0.33 m, `Iw` = 0.95 kg m²). At the default
+//! 5 ms `|λ h|` is then about 0.6 for the spin, 0.3–0.5 for the relaxation and 0.4 for the
+//! hop, against the method's 2.8 on the real axis. The column
 //! (about 60 Hz, damping ratio 0.25, with the vehicle crate's defaults) would be `|λ h|` =
 //! 1.9 at 5 ms, and with the column in the Runge–Kutta stages its accuracy, not its
 //! stability, had held the step at 2 ms.
@@ -44,9 +48,15 @@ use crate::state::{N_STATE, State, ix};
 /// How a run is made.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimulationOptions {
-    /// Length of the run, s (positive).
+    /// Length of the run, s (positive): the longest, as the driver may end it earlier
+    /// ([`Driver::finished`]).
     pub duration_s: f64,
-    /// Integration step, s (positive).
+    /// Integration step, s (positive). The default 5 ms holds for the slips that lag (module
+    /// doc, "Integrator"); a slip that does not, with `relaxation: false` or a tyre whose
+    /// relaxation length is zero (a `.tir` without `PTX1`/`PTY1`, or `LSGKP`/`LSGAL` = 0), has
+    /// the wheel spin's time constant `Iw V / (Kxκ R²)`, 0.9 ms at 30 km/h on the sedan, and
+    /// needs `step_s` ≤ 2.8 times it (2 ms or less at low speed): a larger step ends the run
+    /// as [`DynamicsError::Diverged`].
     pub step_s: f64,
     /// Control period: the driver is asked and a sample recorded every this many seconds;
     /// a whole multiple of `step_s`.

@@ -93,9 +93,12 @@ fn a_compliance_loop_gain_above_one_settles_past_the_peak_or_is_a_typed_error() 
             steering_wheel_rad: 0.2,
             ..kandc_dynamics::Controls::default()
         };
+        // Without relaxation the spin's time constant at 20 m/s is about 2 ms: a 1 ms step
+        // keeps it well inside the method's stability region (`SimulationOptions::step_s`).
         let options = kandc_dynamics::SimulationOptions {
             duration_s: 1.0,
             relaxation: false,
+            step_s: 0.001,
             ..kandc_dynamics::SimulationOptions::default()
         };
         kandc_dynamics::simulate(&model, &st, &mut crate::common::Hold(controls), &options)
