@@ -1,5 +1,6 @@
-//! The time step: the classical fourth-order Runge–Kutta method for the whole state, with the
-//! steering column's linear part integrated exactly (exponential time differencing).
+//! The time step: the classical fourth-order Runge–Kutta method for every state but the
+//! steering column's pinion, whose linear part is integrated exactly (exponential time
+//! differencing).
 //!
 //! # The method
 //!
@@ -33,7 +34,10 @@
 //! weights (`φ1 = 1`, `φ2 = 1/2`, `φ3 = 1/6`), so every other state's rows are that method
 //! as written, evaluated at the same stage states. The method is exact for the column's
 //! free and constant-forced motion (so the column's static twist is exact at any step) and
-//! of fourth order in `N` (Cox & Matthews §2.3; the order test is in the crate's tests).
+//! of fourth order in `N` (Cox & Matthews §2.3; the order test is in the crate's tests) in
+//! the non-stiff sense: on stiff problems this scheme can fall to second order (Hochbruck &
+//! Ostermann, SIAM J. Numer. Anal. 43, 2005), which here, with `|L h|` ≈ 1.9 at 5 ms, the
+//! order test does not show.
 //!
 //! The `φk(Lh)` come once per run from one matrix exponential: for a 2×2 `A`, the 8×8 block
 //! matrix `W = [[A, I, 0, 0], [0, 0, I, 0], [0, 0, 0, I], [0, 0, 0, 0]]` has `e^W` with the

@@ -64,7 +64,7 @@ impl State {
     }
 
     /// The rotation of [`State::rotation`] with the sines and cosines of roll and pitch it
-    /// is built from (the Euler-angle rates need them too): one `sin_cos` per angle.
+    /// is built from (the Euler-angle rates need them too): one sine and cosine per angle.
     pub(crate) fn attitude(&self) -> Attitude {
         let (phi, theta, psi) = self.angles_rad();
         // Roll and pitch are small angles (`small_angle::sin_cos`'s series), yaw is any.
@@ -72,7 +72,8 @@ impl State {
         let (sp, cp) = crate::small_angle::sin_cos(theta);
         let (sy, cy) = psi.sin_cos();
         // R = Rz(ψ) Ry(θ) Rx(φ) written out, term for term as nalgebra's
-        // `Rotation3::from_euler_angles` forms it.
+        // `Rotation3::from_euler_angles` forms it (the same to rounding: roll's and pitch's
+        // sines and cosines come from the series, within 2 ulp of the library's).
         let rotation = Rotation3::from_matrix_unchecked(Matrix3::new(
             cy * cp,
             cy * sp * sr - sy * cr,

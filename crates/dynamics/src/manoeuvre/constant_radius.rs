@@ -27,6 +27,10 @@ use kandc_handling3dof::params::GRAVITY_M_PER_S2;
 /// simulating the rest of the ramp.
 pub const AFTER_LIMIT_S: f64 = 2.0;
 
+/// Time recorded past the end of the speed ramp, s, for a car that holds the circle to its
+/// end (its response to the last increase).
+pub const AFTER_RAMP_S: f64 = 2.0;
+
 /// The constant-radius test (module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -42,7 +46,8 @@ pub struct ConstantRadius {
     /// Time at the initial speed before the increase, s (lets the start transient die out;
     /// the metrics skip it).
     pub settle_s: f64,
-    /// The run ends at the speed giving this lateral acceleration on the circle, g.
+    /// The speed ramp ends at the speed giving this lateral acceleration on the circle, g
+    /// (the run ends there, [`AFTER_RAMP_S`] later, unless the car reaches its limit first).
     pub max_lat_acc_g: f64,
     /// Cross-track error at which the path counts as lost, m.
     pub limit_path_error_m: f64,
@@ -85,12 +90,13 @@ impl ConstantRadius {
         (self.max_lat_acc_g * GRAVITY_M_PER_S2 * self.radius_m).sqrt()
     }
 
-    /// The run's duration, s: the settling time, the ramp, and 2 s more.
+    /// The run's longest duration, s: the settling time, the ramp, and [`AFTER_RAMP_S`] more
+    /// (the run ends earlier, [`AFTER_LIMIT_S`] after the limit, when the car reaches it).
     #[must_use]
     pub fn duration_s(&self) -> f64 {
         self.settle_s
             + (self.final_speed_m_per_s() - self.initial_speed_m_per_s) / self.accel_m_per_s2
-            + 2.0
+            + AFTER_RAMP_S
     }
 
     /// The path.

@@ -92,7 +92,8 @@ use crate::metrics::{self, Metrics};
 pub struct Run {
     /// Forward speed at the start, straight running, m/s.
     pub initial_speed_m_per_s: f64,
-    /// Duration, s.
+    /// Duration, s: the longest, as a driver may end the run earlier
+    /// ([`crate::controls::Driver::finished`]).
     pub duration_s: f64,
     /// The driver.
     pub driver: ManoeuvreDriver,

@@ -36,6 +36,12 @@ use crate::driver::{
 /// The steering-wheel angle that defines beginning of steer, rad (5 deg).
 pub const BOS_ANGLE_RAD: f64 = 5.0 * PI / 180.0;
 
+/// The second yaw-rate ratio's instant, s after COS (FMVSS 126 S5.2.2: at most 20 % there).
+pub const SECOND_RATIO_AFTER_COS_S: f64 = 1.75;
+
+/// The lateral displacement's instant, s after BOS (FMVSS 126 S5.2.3).
+pub const DISPLACEMENT_AFTER_BOS_S: f64 = 1.07;
+
 /// The slowly increasing steer test (module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -112,8 +118,12 @@ impl SlowlyIncreasingSteer {
     /// [`SIS_ANGLE_FACTOR`] times the steering-wheel angle at which the linear car of `v`
     /// reaches the fit range's upper end, and [`SIS_TIME_MARGIN_S`] more, at most the whole
     /// run. The linear car's angle is the steady-state single-track relation
-    /// `delta_sw = i_s (L / u^2 + K) a_y` (the drivers' model, [`VehicleInfo`]) at the start
-    /// speed. Whether a record of that length does hold it is read from the record
+    /// `delta_sw = i_s (L / u^2 + K) a_y` (Gillespie, *Fundamentals of Vehicle Dynamics*,
+    /// 1992, eq. 6-15, with `K` the understeer gradient in road-wheel angle per lateral
+    /// acceleration, rad/(m/s²), positive understeering: the drivers' model, [`VehicleInfo`])
+    /// at the start speed; above an oversteering car's critical speed (`L/u² + K ≤ 0`) its
+    /// magnitude is small, the record falls short and the run is simulated whole. Whether a
+    /// record of that length does hold it is read from the record
     /// ([`crate::metrics::sine_dwell::sis_record_suffices`]).
     #[must_use]
     pub fn metrics_duration_s(&self, v: &VehicleInfo) -> f64 {
@@ -213,7 +223,7 @@ impl SineWithDwell {
         non_negative("dwell_s", self.dwell_s)?;
         non_negative("start_s", self.start_s)?;
         let after = positive("after_cos_s", self.after_cos_s)?;
-        if after < 1.75 {
+        if after < SECOND_RATIO_AFTER_COS_S {
             return Err(ManoeuvreError::InvalidSetting {
                 name: "after_cos_s",
                 value: after,
@@ -308,7 +318,8 @@ impl SineWithDwell {
     /// ([`crate::metrics::sine_dwell::dwell_record_suffices`]).
     #[must_use]
     pub fn metrics_duration_s(&self, run: &DwellRun) -> f64 {
-        let last = (self.cos_s() + 1.75).max(self.bos_s(run) + 1.07);
+        let last = (self.cos_s() + SECOND_RATIO_AFTER_COS_S)
+            .max(self.bos_s(run) + DISPLACEMENT_AFTER_BOS_S);
         (last + DWELL_TIME_MARGIN_S).min(self.cos_s() + self.after_cos_s)
     }
 }

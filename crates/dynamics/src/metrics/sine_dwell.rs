@@ -27,7 +27,7 @@ use serde::{Deserialize, Serialize};
 use super::signal::{channel, check, first_peak, interpolate, line_fit, times};
 use crate::controls::Sample;
 use crate::driver::preview::Pose;
-use crate::manoeuvre::sine_dwell::DwellRun;
+use crate::manoeuvre::sine_dwell::{DISPLACEMENT_AFTER_BOS_S, DwellRun, SECOND_RATIO_AFTER_COS_S};
 use crate::manoeuvre::{ManoeuvreError, SineWithDwell, SlowlyIncreasingSteer};
 
 /// The slowly increasing steer's result.
@@ -130,7 +130,9 @@ pub fn dwell_record_suffices(m: &SineWithDwell, run: &DwellRun, samples: &[Sampl
         return false;
     };
     let end = last.observation.time_s;
-    if !(end > m.cos_s() + 1.75 && end > m.bos_s(run) + 1.07) || dwell_run(m, run, samples).is_err()
+    if !(end > m.cos_s() + SECOND_RATIO_AFTER_COS_S
+        && end > m.bos_s(run) + DISPLACEMENT_AFTER_BOS_S)
+        || dwell_run(m, run, samples).is_err()
     {
         return false;
     }
@@ -216,7 +218,7 @@ fn dwell_run(
     let cos = m.cos_s();
     let bos = m.bos_s(run);
     let end = t[t.len() - 1];
-    if end < cos + 1.75 || t[0] > bos {
+    if end < cos + SECOND_RATIO_AFTER_COS_S || t[0] > bos {
         return Err(ManoeuvreError::BadRecord {
             manoeuvre: "sine-dwell",
             problem: "does not cover beginning of steer to 1.75 s after completion of steer",
@@ -246,11 +248,12 @@ fn dwell_run(
         .iter()
         .map(|s| Pose::relative(&origin, &s.observation).y_m)
         .collect();
-    let displacement = dir * (interpolate(&t, &y, bos + 1.07) - interpolate(&t, &y, bos));
+    let displacement =
+        dir * (interpolate(&t, &y, bos + DISPLACEMENT_AFTER_BOS_S) - interpolate(&t, &y, bos));
     let a = m.reference_amplitude_rad;
     let displacement_required = run.amplitude_rad >= 5.0 * a * (1.0 - 1e-12);
     let r1 = ratio(1.0);
-    let r175 = ratio(1.75);
+    let r175 = ratio(SECOND_RATIO_AFTER_COS_S);
     let passed = r1 <= m.max_ratio_1s
         && r175 <= m.max_ratio_1p75s
         && (!displacement_required || displacement >= m.min_lateral_displacement_m);
