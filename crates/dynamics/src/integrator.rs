@@ -208,36 +208,58 @@ mod tests {
 
     #[test]
     fn a_forced_column_alone_is_integrated_exactly_at_any_step() {
-        // N constant (a steady steering-wheel angle and rack torque) and nothing else moving:
-        // y(t) = y_eq + e^{Lt} (y0 − y_eq) with y_eq = (θsw + T/k, 0), the damped oscillator's
-        // closed form written out here with its own sines and cosines.
-        let (k, c, inertia) = (1150.0, 1.5, 0.008);
-        let (theta_sw, torque) = (0.3, 12.0);
-        let h = 0.005;
-        let step = ColumnStep::new(k, c, inertia, h);
-        let mut x = X::zeros();
-        let forcing = |x: &X, _t: f64| -> Result<X, ()> {
-            let mut dx = X::zeros();
-            dx[ix::PINION] = x[ix::PINION_RATE];
-            dx[ix::PINION_RATE] =
-                (k * (theta_sw - x[ix::PINION]) - c * x[ix::PINION_RATE] + torque) / inertia;
-            Ok(dx)
-        };
+        // Nothing but the column moving, from rest at θ = 0, at steps of 1, 5 and 20 ms, with
+        // the damped oscillator's closed forms written out here with their own sines and
+        // cosines (ω = √(k/I), ζ = c/(2√(k I)), ωd = ω√(1 − ζ²)):
+        // - N constant (a steady steering-wheel angle θsw and rack torque T):
+        //   θ = θeq (1 − e^{−ζωt} (cos ωd t + ζω/ωd sin ωd t)), θeq = θsw + T/k;
+        // - a ramp θsw = r t (N linear in time, which the weights φ1 − 3φ2 + 4φ3, 2φ2 − 4φ3
+        //   and 4φ3 − φ2 integrate exactly only if they are split right between the stages):
+        //   θ = r t − (r/ωd) e^{−ζωt} sin ωd t (the particular solution r t, θ̇(0) = 0).
+        let (k, c, inertia) = (1150.0_f64, 1.5_f64, 0.008_f64);
+        let (theta_sw, torque, rate) = (0.3, 12.0, 2.0);
         let omega = (k / inertia).sqrt();
         let zeta = c / (2.0 * (k * inertia).sqrt());
         let wd = omega * (1.0 - zeta * zeta).sqrt();
         let eq = theta_sw + torque / k;
-        for n in 1..=40 {
-            x = step.step(&x, 0.0, forcing).unwrap();
-            let t = f64::from(n) * h;
-            // θ(0) = 0, θ̇(0) = 0: θ = eq (1 − e^{−ζωt} (cos ωd t + ζω/ωd sin ωd t)).
-            let decay = (-zeta * omega * t).exp();
-            let theta = eq * (1.0 - decay * ((wd * t).cos() + zeta * omega / wd * (wd * t).sin()));
-            assert!(
-                (x[ix::PINION] - theta).abs() < 1e-12 * eq,
-                "t = {t}: {} against {theta}",
-                x[ix::PINION]
-            );
+        // 0.2 s at each step.
+        for (h, n_end) in [(1e-3, 200), (5e-3, 40), (2e-2, 10)] {
+            let step = ColumnStep::new(k, c, inertia, h);
+            let constant = |x: &X, _t: f64| -> Result<X, ()> {
+                let mut dx = X::zeros();
+                dx[ix::PINION] = x[ix::PINION_RATE];
+                dx[ix::PINION_RATE] =
+                    (k * (theta_sw - x[ix::PINION]) - c * x[ix::PINION_RATE] + torque) / inertia;
+                Ok(dx)
+            };
+            let ramp = |x: &X, t: f64| -> Result<X, ()> {
+                let mut dx = X::zeros();
+                dx[ix::PINION] = x[ix::PINION_RATE];
+                dx[ix::PINION_RATE] =
+                    (k * (rate * t - x[ix::PINION]) + c * (rate - x[ix::PINION_RATE])) / inertia;
+                Ok(dx)
+            };
+            let (mut xc, mut xr) = (X::zeros(), X::zeros());
+            for n in 1..=n_end {
+                let t0 = f64::from(n - 1) * h;
+                xc = step.step(&xc, t0, constant).unwrap();
+                xr = step.step(&xr, t0, ramp).unwrap();
+                let t = f64::from(n) * h;
+                let decay = (-zeta * omega * t).exp();
+                let want_c =
+                    eq * (1.0 - decay * ((wd * t).cos() + zeta * omega / wd * (wd * t).sin()));
+                let want_r = rate * t - rate / wd * decay * (wd * t).sin();
+                assert!(
+                    (xc[ix::PINION] - want_c).abs() < 1e-12 * eq,
+                    "constant, h = {h}, t = {t}: {} against {want_c}",
+                    xc[ix::PINION]
+                );
+                assert!(
+                    (xr[ix::PINION] - want_r).abs() < 1e-12 * rate * 0.2,
+                    "ramp, h = {h}, t = {t}: {} against {want_r}",
+                    xr[ix::PINION]
+                );
+            }
         }
     }
 }

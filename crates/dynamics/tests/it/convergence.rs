@@ -111,13 +111,16 @@ fn step_steer_metrics_at_the_default_step_agree_with_a_fine_reference() {
 }
 
 #[test]
-fn halving_the_step_divides_the_error_by_at_least_sixteen() {
+fn halving_the_step_divides_the_error_as_a_fourth_order_method_does() {
     // The yaw rate 0.2 s after the end of the ramp (mid-transient) of the 100 km/h step, at
     // steps of 10, 5 and 2.5 ms against 0.25 ms (whose own error is at most 1/10^4 of the
-    // 2.5 ms run's): a method of order four divides the error by 2^4 = 16 or more per halving
-    // (more where the next order's term is still large against the leading one: measured
-    // 29 and 39, errors 5.0e-7, 1.7e-8 and 4.4e-10 rad/s of a 0.2 rad/s yaw rate), and by
-    // less than 2^6 = 64 unless the error has reached the reference's rounding.
+    // 2.5 ms run's). A method of order four divides the error by a ratio that tends to
+    // 2^4 = 16 per halving, from above or below as the next order's term grows or shrinks
+    // it; measured 29 and 39 (errors 5.0e-7, 1.7e-8 and 4.4e-10 rad/s of a 0.2 rad/s yaw
+    // rate: the steps are not yet in the asymptotic range, the fifth-order term still
+    // counts). The bounds ask for an observed order between 3.5 (ratio 2^3.5 ≈ 11.3: a
+    // third-order method, ratio 8, fails) and 6 (ratio 64: beyond, the error would be the
+    // reference's rounding).
     let m = StepSteer::default();
     let t = m.start_s + m.ramp_time_s + 0.2;
     let reference = yaw_rate_at(&step_at(m, 0.25e-3).0, t);
@@ -126,7 +129,7 @@ fn halving_the_step_divides_the_error_by_at_least_sixteen() {
     for (coarse, fine, what) in [(e10, e5, "10 to 5 ms"), (e5, e2, "5 to 2.5 ms")] {
         let ratio = coarse / fine;
         assert!(
-            (16.0..64.0).contains(&ratio),
+            (2f64.powf(3.5)..64.0).contains(&ratio),
             "error ratio {ratio} from {what} ({coarse:e} to {fine:e} rad/s)"
         );
     }
