@@ -254,8 +254,11 @@ impl FullVehicle {
     /// ([`Manoeuvre::metrics_runs`]), and again whole where that record does not give the
     /// whole run's metrics ([`Manoeuvre::record_suffices`]). The records that suffice are the
     /// starts of the whole runs' records, bit for bit (the same steps in the same order), so
-    /// the metrics are those of [`Self::run`]; a run that diverges or fails after the last
-    /// instant its metrics read is not simulated that far, and its metrics stand. The runs are
+    /// wherever [`Self::run`] succeeds the metrics are its metrics. The one difference: a run
+    /// that diverges or fails after the last instant its metrics read (a spin after the
+    /// sine with dwell's 1.75 s, the constant radius past 2 s after its limit) is not
+    /// simulated that far, so here its metrics stand where [`Self::run`] reports the failure
+    /// (the whole histories of `kandc dynamics` and the figures still show it). The runs are
     /// simulated in parallel, each alone, and read in the manoeuvre's order (of several
     /// failed runs the first is reported).
     pub fn metrics(&self, m: &Manoeuvre) -> Result<Metrics, StudyError> {
