@@ -89,8 +89,7 @@ impl TravelMap {
     pub fn eval(&self, s: f64) -> (f64, f64) {
         let end = s.clamp(self.min_m, self.max_m);
         let (y, dy_dxi) = self.poly(end / self.scale_m);
-        let slope = dy_dxi / self.scale_m;
-        (y + slope * (s - end), slope)
+        continued(s, end, y, dy_dxi, self.scale_m)
     }
 
     /// `d²y/ds²` at travel `s` (zero on the tangent continuations).
@@ -113,13 +112,28 @@ impl TravelMap {
             dy = dy * xi + y;
             y = y * xi + c;
         }
-        let slope = dy / self.scale_m;
-        let curvature = if s < self.min_m || s > self.max_m {
-            0.0
-        } else {
-            d2 / (self.scale_m * self.scale_m)
-        };
-        (y + slope * (s - end), slope, curvature)
+        let (value, slope) = continued(s, end, y, dy, self.scale_m);
+        let curvature = curvature(s, self.min_m, self.max_m, d2, self.scale_m * self.scale_m);
+        (value, slope, curvature)
+    }
+}
+
+/// A map's value and slope at travel `s` from its polynomial's value `y` and `ξ`-derivative
+/// `dy_dxi` at `end`, `s` clamped into the range: the tangent continuation outside it.
+#[inline]
+fn continued(s: f64, end: f64, y: f64, dy_dxi: f64, scale_m: f64) -> (f64, f64) {
+    let slope = dy_dxi / scale_m;
+    (y + slope * (s - end), slope)
+}
+
+/// A map's `d²y/ds²` at travel `s` from its polynomial's second `ξ`-derivative `d2`: zero on
+/// the tangent continuations outside `[min_m, max_m]`.
+#[inline]
+fn curvature(s: f64, min_m: f64, max_m: f64, d2: f64, scale_sq: f64) -> f64 {
+    if s < min_m || s > max_m {
+        0.0
+    } else {
+        d2 / scale_sq
     }
 }
 
@@ -186,10 +200,7 @@ impl<const N: usize> TravelMapSet<N> {
                 y[m] = y[m] * xi + row[m];
             }
         }
-        std::array::from_fn(|m| {
-            let slope = dy[m] / self.scale_m;
-            (y[m] + slope * (s - end), slope)
-        })
+        std::array::from_fn(|m| continued(s, end, y[m], dy[m], self.scale_m))
     }
 
     /// `[(y(s), dy/ds(s), d²y/ds²(s))]` of each map at travel `s` (m).
@@ -209,16 +220,11 @@ impl<const N: usize> TravelMapSet<N> {
                 y[m] = y[m] * xi + row[m];
             }
         }
-        let outside = s < self.min_m || s > self.max_m;
-        let curvature_scale = self.scale_m * self.scale_m;
+        let scale_sq = self.scale_m * self.scale_m;
         std::array::from_fn(|m| {
-            let slope = dy[m] / self.scale_m;
-            let curvature = if outside {
-                0.0
-            } else {
-                d2[m] / curvature_scale
-            };
-            (y[m] + slope * (s - end), slope, curvature)
+            let (value, slope) = continued(s, end, y[m], dy[m], self.scale_m);
+            let curvature = curvature(s, self.min_m, self.max_m, d2[m], scale_sq);
+            (value, slope, curvature)
         })
     }
 }
