@@ -50,6 +50,20 @@ fn the_series_steps_by_half_a_to_the_standards_last_amplitude() {
     assert!((last - 286.0).abs() < 1e-9, "{last}");
 }
 
+/// The yaw rate of the synthetic histories, rad/s, at `t` (s): a negative half-sine lobe of
+/// peak −0.5 rad/s from `start + 0.6/f` to COS (`cos_s`, computed by hand in each test, its
+/// peak halfway), then `−0.5 · 0.4 e^{−(t − COS)/0.5}`.
+fn synthetic_yaw_rate(m: &SineWithDwell, cos_s: f64, t: f64) -> f64 {
+    let (ta, tb) = (m.start_s + 0.6 / m.freq_hz, cos_s);
+    if t >= ta && t < tb {
+        -0.5 * (std::f64::consts::PI * (t - ta) / (tb - ta)).sin()
+    } else if t >= tb {
+        -0.5 * 0.4 * (-(t - cos_s) / 0.5).exp()
+    } else {
+        0.0
+    }
+}
+
 #[test]
 fn ratios_and_displacement_on_a_synthetic_history() {
     // One run, left first, A such that the series' first run is 1.5 A = 60 deg. BOS from
@@ -71,17 +85,10 @@ fn ratios_and_displacement_on_a_synthetic_history() {
     // COS + 1.75: 0.4 e^{-2} = 0.05413 and 0.4 e^{-3.5} = 0.01208. Lateral position
     // y = 0.3 (t - start)^2 from the start: displacement at BOS + 1.07 is
     // 0.3 ((bos + 1.07 - start)^2 - (bos - start)^2).
-    let (ta, tb) = (m.start_s + 0.6 / f, cos);
     let h: Vec<Sample> = (0..=6000)
         .map(|k| {
             let t = f64::from(k) * 1e-3;
-            let r = if t >= ta && t < tb {
-                -0.5 * (std::f64::consts::PI * (t - ta) / (tb - ta)).sin()
-            } else if t >= tb {
-                -0.5 * 0.4 * (-(t - cos) / 0.5).exp()
-            } else {
-                0.0
-            };
+            let r = synthetic_yaw_rate(&m, cos, t);
             let x = (t - m.start_s).max(0.0);
             Sample {
                 observation: Observation {
@@ -305,20 +312,12 @@ fn a_sine_with_dwell_record_stopped_past_its_last_instant_gives_the_whole_runs_m
     let run = m.series()[0];
     let cos = 0.5 + 1.0 / 0.7 + 0.5;
     assert!((m.metrics_duration_s(&run) - (cos + 1.75 + 0.05)).abs() < 1e-12);
-    let f = m.freq_hz;
-    let (ta, tb) = (m.start_s + 0.6 / f, cos);
     let history = |end_s: f64, sign: f64| -> Vec<Sample> {
         (0..=30_000)
             .map(|k| f64::from(k) * 1e-3)
             .take_while(|&t| t <= end_s + 1e-12)
             .map(|t| {
-                let r = if t >= ta && t < tb {
-                    -0.5 * (std::f64::consts::PI * (t - ta) / (tb - ta)).sin()
-                } else if t >= tb {
-                    -0.2 * (-(t - cos) / 0.5).exp()
-                } else {
-                    0.0
-                };
+                let r = synthetic_yaw_rate(&m, cos, t);
                 Sample {
                     observation: Observation {
                         time_s: t,
